@@ -1,0 +1,80 @@
+#include "CliSupport.h"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "cgrasp/kinematics/InputError.h"
+
+namespace cgrasp::cli {
+
+void bind(CLI::App* command, int* result, CommandBody body) {
+  command->callback([result, body = std::move(body)]() { *result = body(); });
+}
+
+void printJson(const nlohmann::json& j, bool pretty) {
+  std::cout << (pretty ? j.dump(2) : j.dump()) << '\n';
+}
+
+void requireFinite(const std::vector<double>& values, const std::string& option) {
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) {
+      std::ostringstream os;
+      os << option << "[" << i << "]: expected a finite number, got " << values[i];
+      throw InputError(os.str());
+    }
+  }
+}
+
+namespace {
+void requireCount(const std::vector<double>& values, int n, const std::string& option,
+                  const Arm& arm) {
+  if (static_cast<int>(values.size()) != n) {
+    throw InputError(option + ": expected " + std::to_string(n) + " values (one per section of '" +
+                     arm.name() + "'), got " + std::to_string(values.size()));
+  }
+}
+
+void requireInRange(double v, const Range& r, const std::string& option, size_t i) {
+  if (!r.contains(v, 1e-12)) {
+    std::ostringstream os;
+    os << option << "[" << i << "]: " << v << " is outside the section's range [" << r.min << ", "
+       << r.max << "] (use --ignore-limits to evaluate anyway)";
+    throw InputError(os.str());
+  }
+}
+}  // namespace
+
+Configuration configurationFromOptions(const Arm& arm, const std::vector<double>& kappa,
+                                       const std::vector<double>& length,
+                                       const std::vector<double>& phi, bool ignore_limits) {
+  const int n = arm.sectionCount();
+  requireCount(kappa, n, "--kappa", arm);
+  requireCount(length, n, "--length", arm);
+  if (!phi.empty()) requireCount(phi, n, "--phi", arm);
+  requireFinite(kappa, "--kappa");
+  requireFinite(length, "--length");
+  requireFinite(phi, "--phi");
+  Configuration q(n);
+  for (int i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    q.kappa[i] = kappa[k];
+    q.length[i] = length[k];
+    q.phi[i] = phi.empty() ? 0.0 : phi[k];
+    if (q.length[i] < 0.0) {
+      throw InputError("--length[" + std::to_string(i) + "]: length must not be negative");
+    }
+    if (!ignore_limits) {
+      requireInRange(q.kappa[i], arm.section(i).kappa, "--kappa", k);
+      requireInRange(q.length[i], arm.section(i).length, "--length", k);
+      requireInRange(q.phi[i], arm.section(i).phi.value_or(Range{0.0, 0.0}), "--phi", k);
+    }
+  }
+  return q;
+}
+
+nlohmann::json toJson(const Eigen::Vector2d& p) {
+  return nlohmann::json::array({p.x(), p.y()});
+}
+
+}  // namespace cgrasp::cli

@@ -1,0 +1,44 @@
+/// \file CliSupport.h
+/// Shared plumbing of the cgrasp subcommands: exit codes, JSON output, input checks.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cgrasp/kinematics/Arm.h"
+#include "cgrasp/kinematics/Configuration.h"
+
+namespace cgrasp::cli {
+
+/// Exit codes of CONVENTIONS.md §5.
+enum ExitCode : int { kSolved = 0, kNoSolution = 1, kBadInput = 2 };
+
+/// A subcommand body: runs after parsing and returns the exit code.
+using CommandBody = std::function<int()>;
+
+/// Registers `body` to run when `command` was given; `*result` receives its exit code.
+void bind(CLI::App* command, int* result, CommandBody body);
+
+/// Prints JSON (indented when `pretty`) on stdout.
+void printJson(const nlohmann::json& j, bool pretty = false);
+
+/// Requires every value to be finite; names the option and index on failure.
+void requireFinite(const std::vector<double>& values, const std::string& option);
+
+/// A configuration from --kappa/--length (and --phi) values, checked against the arm:
+/// counts must equal the section count; values must be inside the ranges unless
+/// `ignore_limits`. Throws InputError naming the option and value.
+Configuration configurationFromOptions(const Arm& arm, const std::vector<double>& kappa,
+                                       const std::vector<double>& length,
+                                       const std::vector<double>& phi, bool ignore_limits);
+
+nlohmann::json toJson(const Eigen::Vector2d& p);
+
+/// The subcommands.
+void addFkCommand(CLI::App& app, int* result);
+void addDemoCommand(CLI::App& app, int* result);
+
+}  // namespace cgrasp::cli

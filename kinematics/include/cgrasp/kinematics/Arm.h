@@ -1,0 +1,73 @@
+/// \file Arm.h
+/// The arm model: N constant-curvature sections with their actuation limits.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cgrasp/kinematics/Configuration.h"
+
+namespace cgrasp {
+
+/// A closed interval [min, max].
+struct Range {
+  double min = 0.0;
+  double max = 0.0;
+  bool contains(double v, double tolerance = 0.0) const {
+    return v >= min - tolerance && v <= max + tolerance;
+  }
+  double width() const { return max - min; }
+  double maxAbs() const;  ///< largest |v| over the range
+};
+
+/// Limits and geometry of one section.
+struct SectionSpec {
+  Range kappa;          ///< curvature range, 1/m
+  Range length;         ///< length range, m
+  double radius = 0.0;  ///< tube radius of the section's body, m
+  /// Twist range (rad) of a spatial arm's section; absent for a planar section.
+  std::optional<Range> phi;
+  /// Actuation rate limits used by time parameterisation (1/(m s), m/s, rad/s).
+  double kappa_rate = std::numeric_limits<double>::infinity();
+  double length_rate = std::numeric_limits<double>::infinity();
+  double phi_rate = std::numeric_limits<double>::infinity();
+  /// Coupled limits: a convex polygon of admissible (kappa, length) pairs, counter-
+  /// clockwise. Empty means the box kappa x length. The OctArm cannot reach extreme
+  /// curvature and extreme length together (paper, Sec. VI), which a box cannot express.
+  std::vector<Eigen::Vector2d> coupled_limits;
+
+  /// True when (kappa, s) lies in the box and in the coupled polygon, if any.
+  bool admits(double kappa_value, double s, double tolerance = 1e-12) const;
+};
+
+/// An arm of N constant-curvature sections, base first (Jones & Walker 2006).
+class Arm {
+ public:
+  /// Validates the model; throws InputError naming the offending section and key.
+  Arm(std::string name, std::vector<SectionSpec> sections);
+
+  const std::string& name() const { return name_; }
+  int sectionCount() const { return static_cast<int>(sections_.size()); }
+  const SectionSpec& section(int i) const { return sections_[static_cast<size_t>(i)]; }
+  const std::vector<SectionSpec>& sections() const { return sections_; }
+  /// A spatial arm has a phi range on at least one section.
+  bool isSpatial() const;
+  /// Longest reach of the backbone: the sum of the sections' largest lengths.
+  double maxTotalLength() const;
+
+  /// True when every section's (kappa, length, phi) is within its limits.
+  bool admits(const Configuration& q, double tolerance = 1e-12) const;
+  /// The configuration clamped into every box range (coupled polygons are not projected).
+  Configuration clamp(const Configuration& q) const;
+  /// The configuration with every variable at the middle of its range.
+  Configuration midConfiguration() const;
+
+ private:
+  std::string name_;
+  std::vector<SectionSpec> sections_;
+};
+
+}  // namespace cgrasp

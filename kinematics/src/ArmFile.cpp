@@ -1,0 +1,171 @@
+#include "cgrasp/kinematics/ArmFile.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "cgrasp/kinematics/InputError.h"
+
+namespace cgrasp {
+
+namespace {
+
+// The paper's printed OctArm ranges (Sec. VI) in SI. The paper gives no tube radii:
+// 45, 35 and 25 mm are assumptions read off the tapering OctArm in its photographs.
+const char* const kOctArmYaml = R"(name: octarm
+sections:            # base first; paper, Sec. VI, converted from cm to m
+  - kappa: [-1.89, 2.28]     # 1/m
+    length: [0.28, 0.42]     # m
+    radius: 0.045            # m, assumed (not in the paper)
+  - kappa: [3.27, 3.79]
+    length: [0.265, 0.44]
+    radius: 0.035
+  - kappa: [-4.50, 8.08]
+    length: [0.325, 0.535]
+    radius: 0.025
+)";
+
+class ArmParser {
+ public:
+  explicit ArmParser(std::string source) : source_(std::move(source)) {}
+
+  Arm parse(const std::string& text) {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      fail("", "malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    }
+    if (!root.IsMap()) fail("", "expected a mapping with 'name' and 'sections'");
+    checkKeys(root, "", {"name", "sections"});
+    std::string name = "arm";
+    if (root["name"]) name = scalar(root["name"], "name");
+    const YAML::Node sections = root["sections"];
+    if (!sections) fail("sections", "missing");
+    if (!sections.IsSequence()) fail("sections", "expected a list of sections");
+    if (sections.size() == 0) fail("sections", "no sections");
+    std::vector<SectionSpec> specs;
+    for (size_t i = 0; i < sections.size(); ++i) {
+      specs.push_back(section(sections[i], "sections[" + std::to_string(i) + "]"));
+    }
+    try {
+      return Arm(name, std::move(specs));
+    } catch (const InputError& e) {
+      throw InputError(source_ + ": " + e.what());
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+    throw InputError(source_ + ": " + (key.empty() ? "" : key + ": ") + problem);
+  }
+
+  void checkKeys(const YAML::Node& map, const std::string& where, std::set<std::string> allowed) {
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed.count(key)) {
+        fail(where.empty() ? key : where + "." + key, "unknown key");
+      }
+    }
+  }
+
+  std::string scalar(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(key, "expected a string");
+    return node.as<std::string>();
+  }
+
+  double number(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(key, "expected a number");
+    double value = 0.0;
+    const std::string text = node.as<std::string>();
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected a number, got '" + text + "'");
+    }
+    if (!std::isfinite(value)) fail(key, "expected a finite number, got '" + text + "'");
+    return value;
+  }
+
+  Range range(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsSequence() || node.size() != 2) fail(key, "expected [min, max]");
+    Range r{number(node[0], key + "[0]"), number(node[1], key + "[1]")};
+    if (r.min > r.max) {
+      std::ostringstream os;
+      os << "min " << r.min << " is greater than max " << r.max;
+      fail(key, os.str());
+    }
+    return r;
+  }
+
+  SectionSpec section(const YAML::Node& node, const std::string& where) {
+    if (!node.IsMap()) fail(where, "expected a mapping");
+    checkKeys(node, where,
+              {"kappa", "length", "radius", "phi", "kappa_rate", "length_rate", "phi_rate",
+               "coupled_limits"});
+    SectionSpec spec;
+    for (const char* required : {"kappa", "length", "radius"}) {
+      if (!node[required]) fail(where + "." + required, "missing");
+    }
+    spec.kappa = range(node["kappa"], where + ".kappa");
+    spec.length = range(node["length"], where + ".length");
+    if (spec.length.min <= 0.0) fail(where + ".length", "min must be positive");
+    spec.radius = number(node["radius"], where + ".radius");
+    if (spec.radius < 0.0) fail(where + ".radius", "must not be negative");
+    if (node["phi"]) spec.phi = range(node["phi"], where + ".phi");
+    auto rate = [&](const char* key, double& out) {
+      if (!node[key]) return;
+      out = number(node[key], where + "." + key);
+      if (out <= 0.0) fail(where + "." + key, "must be positive");
+    };
+    rate("kappa_rate", spec.kappa_rate);
+    rate("length_rate", spec.length_rate);
+    rate("phi_rate", spec.phi_rate);
+    if (const YAML::Node poly = node["coupled_limits"]) {
+      const std::string key = where + ".coupled_limits";
+      if (!poly.IsSequence()) fail(key, "expected a list of [kappa, length] vertices");
+      for (size_t i = 0; i < poly.size(); ++i) {
+        const std::string vk = key + "[" + std::to_string(i) + "]";
+        if (!poly[i].IsSequence() || poly[i].size() != 2) fail(vk, "expected [kappa, length]");
+        spec.coupled_limits.emplace_back(number(poly[i][0], vk + "[0]"),
+                                         number(poly[i][1], vk + "[1]"));
+      }
+    }
+    return spec;
+  }
+
+  std::string source_;
+};
+
+}  // namespace
+
+std::vector<std::string> builtinArmNames() {
+  return {"octarm"};
+}
+
+std::string builtinArmYaml(const std::string& name) {
+  if (name == "octarm") return kOctArmYaml;
+  throw InputError("unknown built-in arm '" + name + "' (built-in: octarm)");
+}
+
+Arm parseArm(const std::string& yaml_text, const std::string& source) {
+  return ArmParser(source).parse(yaml_text);
+}
+
+Arm loadArm(const std::string& name_or_path) {
+  for (const auto& name : builtinArmNames()) {
+    if (name == name_or_path) return parseArm(builtinArmYaml(name), name);
+  }
+  std::ifstream in(name_or_path);
+  if (!in) {
+    throw InputError(name_or_path + ": cannot open arm file (built-in arms: octarm)");
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseArm(text.str(), name_or_path);
+}
+
+}  // namespace cgrasp

@@ -1,0 +1,103 @@
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <sstream>
+
+#include "cgrasp/kinematics/ArmFile.h"
+#include "cgrasp/kinematics/InputError.h"
+
+using namespace cgrasp;
+using Catch::Matchers::Contains;
+
+namespace {
+const char* const kGood = R"(name: test
+sections:
+  - {kappa: [-1, 2], length: [0.2, 0.4], radius: 0.03}
+  - {kappa: [0, 5], length: [0.2, 0.4], radius: 0.02, kappa_rate: 2.0}
+)";
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    parseArm(yaml, "arm.yaml");
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    CHECK(what.find('\n') == std::string::npos);
+    return what;
+  }
+  FAIL("no error for: " << yaml);
+  return {};
+}
+}  // namespace
+
+TEST_CASE("the built-in OctArm carries the paper's printed ranges in SI") {
+  const Arm arm = loadArm("octarm");
+  REQUIRE(arm.sectionCount() == 3);
+  CHECK(arm.section(0).kappa.min == -1.89);
+  CHECK(arm.section(0).kappa.max == 2.28);
+  CHECK(arm.section(1).kappa.min == 3.27);
+  CHECK(arm.section(1).kappa.max == 3.79);
+  CHECK(arm.section(2).kappa.min == -4.50);
+  CHECK(arm.section(2).kappa.max == 8.08);
+  CHECK(arm.section(0).length.min == 0.28);
+  CHECK(arm.section(1).length.max == 0.44);
+  CHECK(arm.section(2).length.max == 0.535);
+  CHECK_FALSE(arm.isSpatial());
+}
+
+TEST_CASE("the shipped data/arms/octarm.yaml is the built-in arm") {
+  std::ifstream in(std::string(CGRASP_SOURCE_DIR) + "/data/arms/octarm.yaml");
+  REQUIRE(in);
+  std::stringstream text;
+  text << in.rdbuf();
+  CHECK(text.str() == builtinArmYaml("octarm"));
+}
+
+TEST_CASE("a good arm file parses with its optional keys") {
+  const Arm arm = parseArm(kGood, "arm.yaml");
+  CHECK(arm.name() == "test");
+  CHECK(arm.section(1).kappa_rate == 2.0);
+  CHECK(std::isinf(arm.section(0).kappa_rate));
+}
+
+TEST_CASE("bad arm files are one-line errors naming file, key and value") {
+  CHECK_THAT(errorOf("name: x\nsections: []\n"), Contains("arm.yaml") && Contains("sections"));
+  CHECK_THAT(errorOf("sections:\n  - {kappa: [1, 0], length: [0.2, 0.4], radius: 0.03}\n"),
+             Contains("sections[0].kappa") && Contains("greater"));
+  CHECK_THAT(errorOf("sections:\n  - {kappa: [0, 1], length: [0.2, .nan], radius: 0.03}\n"),
+             Contains("sections[0].length[1]") && Contains("finite"));
+  CHECK_THAT(errorOf("sections:\n  - {kappa: [0, 1], length: [0.2, 0.4], radius: -0.03}\n"),
+             Contains("sections[0].radius"));
+  CHECK_THAT(
+      errorOf("sections:\n  - {kappa: [0, 1], length: [0.2, 0.4], radius: 0.03, colour: red}\n"),
+      Contains("sections[0].colour") && Contains("unknown key"));
+  CHECK_THAT(errorOf("name: x\nsection: []\n"), Contains("section") && Contains("unknown key"));
+  CHECK_THAT(errorOf("sections:\n  - {kappa: [zero, 1], length: [0.2, 0.4], radius: 0.03}\n"),
+             Contains("sections[0].kappa[0]") && Contains("zero"));
+  CHECK_THAT(errorOf("sections:\n  - {kappa: 1, length: [0.2, 0.4], radius: 0.03}\n"),
+             Contains("[min, max]"));
+  CHECK_THAT(errorOf("sections:\n  - {length: [0.2, 0.4], radius: 0.03}\n"),
+             Contains("sections[0].kappa") && Contains("missing"));
+  CHECK_THAT(errorOf("sections: [ {kappa: [0, 1]"), Contains("malformed YAML"));
+  CHECK_THAT(errorOf("sections:\n  - {kappa: [0, 1], length: [0.2, 0.4], radius: 0.03,"
+                     " coupled_limits: [[0, 0.2], [1, 0.2], [0.5, 0.4], [0.5, 0.3]]}\n"),
+             Contains("coupled_limits") && Contains("convex"));
+}
+
+TEST_CASE("a missing arm file names the path") {
+  CHECK_THROWS_WITH(loadArm("/nonexistent/arm.yaml"), Contains("/nonexistent/arm.yaml"));
+}
+
+TEST_CASE("coupled limits cut the corners of the box") {
+  const Arm arm = parseArm(R"(sections:
+  - kappa: [0, 4]
+    length: [0.2, 0.4]
+    radius: 0.03
+    coupled_limits: [[0, 0.2], [4, 0.2], [4, 0.3], [2, 0.4], [0, 0.4]]
+)",
+                           "arm.yaml");
+  CHECK(arm.section(0).admits(1.0, 0.39));
+  CHECK(arm.section(0).admits(4.0, 0.3));
+  CHECK_FALSE(arm.section(0).admits(3.9, 0.39));  // extreme curvature with extreme length
+  CHECK_FALSE(arm.section(0).admits(-0.1, 0.3));
+  Configuration q{{3.9}, {0.39}};
+  CHECK_FALSE(arm.admits(q));
+}
