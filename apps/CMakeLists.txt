@@ -1,8 +1,9 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cgrasp/version.h @ONLY)
 
 # The command-line front end, split so each subcommand lives in its own file.
-add_executable(cgrasp main.cpp CliSupport.cpp SvgCanvas.cpp ArmDrawing.cpp
-  FkCommand.cpp DemoCommand.cpp)
+# Every *Command.cpp registers one subcommand itself; the glob keeps a new one to one file.
+file(GLOB CGRASP_APP_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(cgrasp ${CGRASP_APP_SUPPORT})
 target_include_directories(cgrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(cgrasp PRIVATE cgrasp::cgrasp nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -1,5 +1,6 @@
 #include "CliSupport.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -71,6 +72,26 @@ Configuration configurationFromOptions(const Arm& arm, const std::vector<double>
     }
   }
   return q;
+}
+
+namespace {
+std::vector<std::pair<int, CommandAdder>>& registry() {
+  static std::vector<std::pair<int, CommandAdder>> commands;
+  return commands;
+}
+}  // namespace
+
+CommandRegistration::CommandRegistration(int order, CommandAdder adder) {
+  registry().emplace_back(order, adder);
+}
+
+std::vector<CommandAdder> registeredCommands() {
+  auto sorted = registry();
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<CommandAdder> out;
+  for (const auto& entry : sorted) out.push_back(entry.second);
+  return out;
 }
 
 nlohmann::json toJson(const Eigen::Vector2d& p) {

@@ -37,8 +37,16 @@ Configuration configurationFromOptions(const Arm& arm, const std::vector<double>
 
 nlohmann::json toJson(const Eigen::Vector2d& p);
 
-/// The subcommands.
-void addFkCommand(CLI::App& app, int* result);
-void addDemoCommand(CLI::App& app, int* result);
+/// Adds one subcommand to the app; `*result` receives its exit code when it runs.
+using CommandAdder = void (*)(CLI::App& app, int* result);
+
+/// Each subcommand's file registers itself with a static CommandRegistration, so that
+/// adding a subcommand touches no other file. `order` sorts them in --help.
+struct CommandRegistration {
+  CommandRegistration(int order, CommandAdder adder);
+};
+
+/// Every registered subcommand, in order.
+std::vector<CommandAdder> registeredCommands();
 
 }  // namespace cgrasp::cli

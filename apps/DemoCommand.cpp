@@ -38,6 +38,7 @@ int runDemo(const DemoOptions& o) {
 }
 }  // namespace
 
+namespace {
 void addDemoCommand(CLI::App& app, int* result) {
   auto o = std::make_shared<DemoOptions>();
   CLI::App* demo = app.add_subcommand("demo", "Run the bundled demo and draw it as SVG");
@@ -45,5 +46,8 @@ void addDemoCommand(CLI::App& app, int* result) {
   demo->add_flag("--json", o->json, "Print JSON");
   bind(demo, result, [o]() { return runDemo(*o); });
 }
+
+const CommandRegistration registration(0, addDemoCommand);
+}  // namespace
 
 }  // namespace cgrasp::cli

@@ -54,6 +54,7 @@ int runFk(const FkOptions& o) {
 }
 }  // namespace
 
+namespace {
 void addFkCommand(CLI::App& app, int* result) {
   auto o = std::make_shared<FkOptions>();
   CLI::App* fk = app.add_subcommand("fk", "Forward kinematics: base and section tip points");
@@ -67,5 +68,8 @@ void addFkCommand(CLI::App& app, int* result) {
   fk->add_flag("--json", o->json, "Print JSON");
   bind(fk, result, [o]() { return runFk(*o); });
 }
+
+const CommandRegistration registration(10, addFkCommand);
+}  // namespace
 
 }  // namespace cgrasp::cli

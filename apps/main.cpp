@@ -12,8 +12,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("cgrasp ") + CGRASP_VERSION_STRING);
   app.require_subcommand(1);
   int result = kSolved;
-  addFkCommand(app, &result);
-  addDemoCommand(app, &result);
+  for (CommandAdder add : registeredCommands()) add(app, &result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
