@@ -1,0 +1,104 @@
+/// \file RAMP.h
+/// RAMP, real-time adaptive motion planning: the planner the paper uses for the path to
+/// a grasping configuration (its ref. [12], Xiao & Vatcha, "Real-time Adaptive Motion
+/// Planning for a Continuum Manipulator", IROS 2010, built on Vannoy & Xiao, "Real-Time
+/// Adaptive Motion Planning (RAMP) of Mobile Manipulators in Dynamic Environments With
+/// Unforeseen Changes", IEEE T-RO 24(5), 2008).
+///
+/// A population of trajectories, each a chain of knot configurations from the start to a
+/// goal configuration, evolves by modification operators; a feasible trajectory is ranked
+/// by its cost, an infeasible one by a penalty Q / (distance travelled before its first
+/// collision), so that members that collide late rank above those that collide early.
+///
+/// Taken from the original (as far as its public description and the one public
+/// implementation go): the population of 5-10 members seeded with 1-4 random interior
+/// knots; the operators insert, delete, change, swap, one-point crossover keeping both
+/// children, and repair of the first collision; fitness 1 / (cost + penalty) with Q about
+/// 1e3; replacement of a random member other than the best, where an infeasible newcomer
+/// never replaces a feasible member; planning that continues across calls to solve(), so
+/// the population adapts when obstacles move between planning cycles (each call
+/// re-evaluates every member against the current validity checker, and a new start state
+/// re-anchors every member at it, as at the start of a control cycle).
+///
+/// Where it differs: it runs in configuration space (kappa, s per section) rather than a
+/// mobile base's workspace; cost is the optimisation objective's path cost (by default
+/// the state space's length, which tracks backbone motion) instead of duration, energy
+/// and manipulability, because time parameterisation is the hardware layer's job;
+/// feasibility is decided by the (certified) motion validator instead of a swept-volume
+/// test at control rate; new knots are drawn near the segment or knot they replace
+/// rather than anywhere in the workspace, which matters in a 6-D space; a further
+/// "retarget" operator redraws a member's goal from the goal region (the T-RO paper's
+/// partially specified goals); sub-populations are not used; sensing and control cycles
+/// belong to the caller (call solve() once per planning cycle).
+#pragma once
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <vector>
+
+namespace cgrasp {
+
+class RAMP : public ompl::base::Planner {
+ public:
+  explicit RAMP(const ompl::base::SpaceInformationPtr& si);
+  ~RAMP() override;
+
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void clear() override;
+  void setup() override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+  /// Members of the population (5-10 in the original).
+  void setPopulationSize(unsigned int n) { population_size_ = n; }
+  unsigned int getPopulationSize() const { return population_size_; }
+  /// Most interior knots a trajectory may have.
+  void setMaxKnots(unsigned int n) { max_knots_ = n; }
+  unsigned int getMaxKnots() const { return max_knots_; }
+  /// Q of the infeasibility penalty Q / (length before the first collision).
+  void setPenalty(double q) { penalty_ = q; }
+  double getPenalty() const { return penalty_; }
+  /// Generations run so far (over every call to solve()).
+  unsigned long long generations() const { return generations_; }
+  /// Generations after which solve() returns once a feasible member exists even when
+  /// the objective is not yet satisfied; 0 returns at the first feasible member.
+  void setImprovementGenerations(unsigned int n) { improvement_generations_ = n; }
+  unsigned int getImprovementGenerations() const { return improvement_generations_; }
+
+ private:
+  struct Trajectory {
+    std::vector<ompl::base::State*> knots;  ///< start, interior knots, goal
+    bool feasible = false;
+    double cost = 0.0;          ///< objective cost when feasible
+    double collision_at = 0.0;  ///< path length travelled before the first collision
+    double fitness = 0.0;
+    ompl::base::State* last_valid = nullptr;  ///< last valid state before the collision
+    size_t last_valid_segment = 0;
+  };
+
+  Trajectory makeRandomTrajectory(const ompl::base::State* start);
+  Trajectory copyTrajectory(const Trajectory& t) const;
+  void freeTrajectory(Trajectory& t) const;
+  void evaluate(Trajectory& t);
+  /// Applies one randomly chosen operator and offers the offspring to the population.
+  void generation();
+  void offer(Trajectory child);
+  size_t bestIndex() const;
+  ompl::base::State* sampleKnotNear(const ompl::base::State* centre, double distance);
+  ompl::base::State* newGoalState();
+  bool reanchor(const ompl::base::State* start);
+
+  ompl::base::StateSamplerPtr sampler_;
+  ompl::base::OptimizationObjectivePtr objective_;
+  ompl::RNG rng_;
+  std::vector<Trajectory> population_;
+  ompl::base::State* start_ = nullptr;
+  unsigned int population_size_ = 8;
+  unsigned int max_knots_ = 5;
+  double penalty_ = 1e3;
+  unsigned int improvement_generations_ = 0;
+  unsigned long long generations_ = 0;
+};
+
+}  // namespace cgrasp

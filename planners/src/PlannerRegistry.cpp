@@ -1,0 +1,175 @@
+#include "cgrasp/planners/PlannerRegistry.h"
+
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/est/ProjEST.h>
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/pdst/PDST.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/prm/SPARS.h>
+#include <ompl/geometric/planners/prm/SPARStwo.h>
+#include <ompl/geometric/planners/rlrt/BiRLRT.h>
+#include <ompl/geometric/planners/rlrt/RLRT.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/SORRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/rrt/pRRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/sbl/pSBL.h>
+#include <ompl/geometric/planners/sst/SST.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/planners/RAMP.h"
+
+namespace cgrasp {
+
+namespace og = ompl::geometric;
+namespace ob = ompl::base;
+
+namespace {
+template <class P>
+PlannerAllocator stock() {
+  return
+      [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr { return std::make_shared<P>(si); };
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::ostringstream os;
+  for (size_t i = 0; i < names.size(); ++i) os << (i ? ", " : "") << names[i];
+  return os.str();
+}
+}  // namespace
+
+PlannerRegistry::PlannerRegistry() {
+  // Stock planners that need only a SpaceInformation. Left out: CForest (wraps other
+  // planners), QRRT (needs a sequence of spaces), TSRRT (a task space), VFRRT (a vector
+  // field), XXL (a decomposition), and the experience planners (a database).
+  add("RRTConnect", stock<og::RRTConnect>());
+  add("RRT", stock<og::RRT>());
+  add("RRTstar", stock<og::RRTstar>());
+  add("InformedRRTstar", stock<og::InformedRRTstar>());
+  add("SORRTstar", stock<og::SORRTstar>());
+  add("RRTsharp", stock<og::RRTsharp>());
+  add("RRTXstatic", stock<og::RRTXstatic>());
+  add("LBTRRT", stock<og::LBTRRT>());
+  add("LazyLBTRRT", stock<og::LazyLBTRRT>());
+  add("LazyRRT", stock<og::LazyRRT>());
+  add("TRRT", stock<og::TRRT>());
+  add("BiTRRT", stock<og::BiTRRT>());
+  add("pRRT", stock<og::pRRT>());
+  add("BITstar", stock<og::BITstar>());
+  add("ABITstar", stock<og::ABITstar>());
+  add("AITstar", stock<og::AITstar>());
+  add("PRM", stock<og::PRM>());
+  add("PRMstar", stock<og::PRMstar>());
+  add("LazyPRM", stock<og::LazyPRM>());
+  add("LazyPRMstar", stock<og::LazyPRMstar>());
+  add("SPARS", stock<og::SPARS>());
+  add("SPARStwo", stock<og::SPARStwo>());
+  add("FMT", stock<og::FMT>());
+  add("BFMT", stock<og::BFMT>());
+  add("KPIECE1", stock<og::KPIECE1>());
+  add("BKPIECE1", stock<og::BKPIECE1>());
+  add("LBKPIECE1", stock<og::LBKPIECE1>());
+  add("EST", stock<og::EST>());
+  add("BiEST", stock<og::BiEST>());
+  add("ProjEST", stock<og::ProjEST>());
+  add("SBL", stock<og::SBL>());
+  add("pSBL", stock<og::pSBL>());
+  add("STRIDE", stock<og::STRIDE>());
+  add("PDST", stock<og::PDST>());
+  add("SST", stock<og::SST>());
+  add("RLRT", stock<og::RLRT>());
+  add("BiRLRT", stock<og::BiRLRT>());
+  // cgrasp's planners.
+  add("RAMP", stock<RAMP>());
+}
+
+PlannerRegistry& PlannerRegistry::instance() {
+  static PlannerRegistry registry;
+  return registry;
+}
+
+void PlannerRegistry::add(const std::string& name, PlannerAllocator allocator) {
+  allocators_[name] = std::move(allocator);
+}
+
+std::vector<std::string> PlannerRegistry::names() const {
+  std::vector<std::string> out;
+  for (const auto& entry : allocators_) out.push_back(entry.first);
+  return out;
+}
+
+ob::PlannerPtr PlannerRegistry::allocate(const std::string& name, const ob::SpaceInformationPtr& si,
+                                         const PlannerParameters& parameters) const {
+  const auto it = allocators_.find(name);
+  if (it == allocators_.end()) {
+    throw InputError("unknown planner '" + name + "' (known: " + join(names()) + ")");
+  }
+  ob::PlannerPtr planner = it->second(si);
+  // Benchmark logs and Planner Arena key on the name: make it the one the user asked for
+  // (OMPL's own "RRT#" is registered as RRTsharp).
+  planner->setName(name);
+  setPlannerParameters(*planner, parameters);
+  return planner;
+}
+
+void setPlannerParameters(ob::Planner& planner, const PlannerParameters& parameters) {
+  for (const auto& [key, value] : parameters) {
+    if (!planner.params().hasParam(key)) {
+      std::vector<std::string> known;
+      planner.params().getParamNames(known);
+      throw InputError("planner " + planner.getName() + " has no parameter '" + key +
+                       "' (known: " + join(known) + ")");
+    }
+    // OMPL parses numbers with lexical_cast, which takes "nan" and "inf": a planner with
+    // range=nan runs forever, so non-finite values are refused here.
+    char* end = nullptr;
+    const double number = std::strtod(value.c_str(), &end);
+    if (end != value.c_str() && *end == '\0' && !std::isfinite(number)) {
+      throw InputError("planner " + planner.getName() + ": parameter " + key +
+                       " must be finite, got '" + value + "'");
+    }
+    if (!planner.params().setParam(key, value)) {
+      throw InputError("planner " + planner.getName() + ": parameter " + key +
+                       " rejects the value '" + value + "'");
+    }
+  }
+}
+
+PlannerParameters parsePlannerParameters(const std::vector<std::string>& assignments) {
+  PlannerParameters out;
+  for (const auto& a : assignments) {
+    const auto eq = a.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == a.size()) {
+      throw InputError("--param '" + a + "': expected name=value");
+    }
+    out[a.substr(0, eq)] = a.substr(eq + 1);
+  }
+  return out;
+}
+
+}  // namespace cgrasp

@@ -1,0 +1,358 @@
+#include "cgrasp/planners/RAMP.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <limits>
+
+namespace cgrasp {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+RAMP::RAMP(const ob::SpaceInformationPtr& si) : ob::Planner(si, "RAMP") {
+  specs_.approximateSolutions = true;
+  specs_.optimizingPaths = true;
+  specs_.canReportIntermediateSolutions = false;
+  declareParam<unsigned int>("population_size", this, &RAMP::setPopulationSize,
+                             &RAMP::getPopulationSize, "2:1:50");
+  declareParam<unsigned int>("max_knots", this, &RAMP::setMaxKnots, &RAMP::getMaxKnots, "1:1:20");
+  declareParam<double>("penalty", this, &RAMP::setPenalty, &RAMP::getPenalty, "1.:100.:100000.");
+  declareParam<unsigned int>("improvement_generations", this, &RAMP::setImprovementGenerations,
+                             &RAMP::getImprovementGenerations, "0:10:10000");
+  addPlannerProgressProperty("generations INTEGER",
+                             [this] { return std::to_string(generations_); });
+  addPlannerProgressProperty("best cost REAL", [this] {
+    const size_t b = bestIndex();
+    return (b < population_.size() && population_[b].feasible)
+               ? std::to_string(population_[b].cost)
+               : std::to_string(std::numeric_limits<double>::infinity());
+  });
+}
+
+RAMP::~RAMP() {
+  clear();
+}
+
+void RAMP::setup() {
+  ob::Planner::setup();
+  sampler_ = si_->allocStateSampler();
+  objective_ = pdef_ && pdef_->hasOptimizationObjective()
+                   ? pdef_->getOptimizationObjective()
+                   : std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+}
+
+void RAMP::clear() {
+  ob::Planner::clear();
+  for (auto& t : population_) freeTrajectory(t);
+  population_.clear();
+  if (start_ != nullptr) si_->freeState(start_);
+  start_ = nullptr;
+  generations_ = 0;
+}
+
+void RAMP::freeTrajectory(Trajectory& t) const {
+  for (ob::State* s : t.knots) si_->freeState(s);
+  t.knots.clear();
+  if (t.last_valid != nullptr) si_->freeState(t.last_valid);
+  t.last_valid = nullptr;
+}
+
+RAMP::Trajectory RAMP::copyTrajectory(const Trajectory& t) const {
+  Trajectory c;
+  for (const ob::State* s : t.knots) c.knots.push_back(si_->cloneState(s));
+  return c;
+}
+
+ob::State* RAMP::sampleKnotNear(const ob::State* centre, double distance) {
+  ob::State* s = si_->allocState();
+  // A few tries for a valid knot: an invalid one only wastes the offspring.
+  for (int attempt = 0; attempt < 10; ++attempt) {
+    sampler_->sampleUniformNear(s, centre, distance);
+    si_->enforceBounds(s);
+    if (si_->isValid(s)) break;
+  }
+  return s;
+}
+
+ob::State* RAMP::newGoalState() {
+  ob::State* g = si_->allocState();
+  pdef_->getGoal()->as<ob::GoalSampleableRegion>()->sampleGoal(g);
+  return g;
+}
+
+RAMP::Trajectory RAMP::makeRandomTrajectory(const ob::State* start) {
+  Trajectory t;
+  t.knots.push_back(si_->cloneState(start));
+  ob::State* goal = newGoalState();
+  // The first member is the direct motion; the others get 1-4 knots drawn around the
+  // straight line, spread by the line's length, so they start out diverse yet sane.
+  const unsigned interior = population_.empty() ? 0U : 1U + rng_.uniformInt(0, 3);
+  const double spread = si_->distance(start, goal) / (interior + 1.0);
+  ob::State* on_line = si_->allocState();
+  for (unsigned k = 1; k <= interior; ++k) {
+    si_->getStateSpace()->interpolate(start, goal, k / (interior + 1.0), on_line);
+    t.knots.push_back(sampleKnotNear(on_line, spread));
+  }
+  si_->freeState(on_line);
+  t.knots.push_back(goal);
+  return t;
+}
+
+void RAMP::evaluate(Trajectory& t) {
+  if (t.last_valid != nullptr) si_->freeState(t.last_valid);
+  t.last_valid = nullptr;
+  t.feasible = true;
+  double travelled = 0.0;
+  ob::Cost cost = objective_->identityCost();
+  ob::State* scratch = si_->allocState();
+  for (size_t i = 0; i + 1 < t.knots.size(); ++i) {
+    const double segment = si_->distance(t.knots[i], t.knots[i + 1]);
+    std::pair<ob::State*, double> last_valid(scratch, 0.0);
+    if (!si_->checkMotion(t.knots[i], t.knots[i + 1], last_valid)) {
+      t.feasible = false;
+      t.collision_at = travelled + last_valid.second * segment;
+      t.last_valid = si_->cloneState(scratch);
+      t.last_valid_segment = i;
+      break;
+    }
+    travelled += segment;
+    cost = objective_->combineCosts(cost, objective_->motionCost(t.knots[i], t.knots[i + 1]));
+  }
+  si_->freeState(scratch);
+  double length = 0.0;
+  for (size_t i = 0; i + 1 < t.knots.size(); ++i)
+    length += si_->distance(t.knots[i], t.knots[i + 1]);
+  if (t.feasible) {
+    t.cost = cost.value();
+    t.fitness = 1.0 / (t.cost + 1e-12);
+  } else {
+    // Later collisions rank higher; the length term breaks ties among equally late ones.
+    t.cost = std::numeric_limits<double>::infinity();
+    t.fitness = 1.0 / (length + penalty_ / std::max(t.collision_at, 1e-9));
+  }
+}
+
+size_t RAMP::bestIndex() const {
+  size_t best = population_.size();
+  for (size_t i = 0; i < population_.size(); ++i) {
+    if (best == population_.size() || population_[i].fitness > population_[best].fitness) best = i;
+  }
+  return best;
+}
+
+void RAMP::offer(Trajectory child) {
+  evaluate(child);
+  if (population_.size() < population_size_) {
+    population_.push_back(std::move(child));
+    return;
+  }
+  const size_t best = bestIndex();
+  size_t victim = rng_.uniformInt(0, static_cast<int>(population_.size()) - 1);
+  if (victim == best) victim = (victim + 1) % population_.size();
+  if ((!child.feasible && population_[victim].feasible) || victim == best) {
+    freeTrajectory(child);
+    return;
+  }
+  freeTrajectory(population_[victim]);
+  population_[victim] = std::move(child);
+}
+
+void RAMP::generation() {
+  ++generations_;
+  enum Operator { kInsert, kDelete, kChange, kSwap, kCrossover, kRepair, kRetarget, kCount };
+  const auto op = static_cast<Operator>(rng_.uniformInt(0, kCount - 1));
+  const Trajectory& parent = population_[static_cast<size_t>(
+      rng_.uniformInt(0, static_cast<int>(population_.size()) - 1))];
+  Trajectory child = copyTrajectory(parent);
+  auto interior = [&child] { return child.knots.size() - 2; };
+  auto randomInterior = [&] {
+    return 1 + static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(interior()) - 1));
+  };
+  auto insertNear = [&](size_t after) {
+    ob::State* mid = si_->allocState();
+    si_->getStateSpace()->interpolate(child.knots[after], child.knots[after + 1], 0.5, mid);
+    const double d = 0.5 * si_->distance(child.knots[after], child.knots[after + 1]);
+    ob::State* knot = sampleKnotNear(mid, std::max(d, 1e-3 * si_->getMaximumExtent()));
+    si_->freeState(mid);
+    child.knots.insert(child.knots.begin() + static_cast<long>(after) + 1, knot);
+  };
+
+  switch (op) {
+    case kDelete:
+      if (interior() > 0) {
+        const size_t k = randomInterior();
+        si_->freeState(child.knots[k]);
+        child.knots.erase(child.knots.begin() + static_cast<long>(k));
+        break;
+      }
+      [[fallthrough]];
+    case kInsert:
+      if (interior() < max_knots_) {
+        insertNear(
+            static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(child.knots.size()) - 2)));
+        break;
+      }
+      [[fallthrough]];
+    case kChange:
+      if (interior() > 0) {
+        const size_t k = randomInterior();
+        const double d = std::max(si_->distance(child.knots[k - 1], child.knots[k]),
+                                  1e-3 * si_->getMaximumExtent());
+        ob::State* knot = sampleKnotNear(child.knots[k], 0.5 * d);
+        si_->freeState(child.knots[k]);
+        child.knots[k] = knot;
+      } else {
+        insertNear(0);
+      }
+      break;
+    case kSwap:
+      if (interior() >= 2) {
+        std::swap(child.knots[randomInterior()], child.knots[randomInterior()]);
+      } else {
+        insertNear(0);
+      }
+      break;
+    case kCrossover: {
+      const Trajectory& other = population_[static_cast<size_t>(
+          rng_.uniformInt(0, static_cast<int>(population_.size()) - 1))];
+      // One-point crossover: child = parent's head + other's tail, and the mirror child.
+      const size_t cut_a =
+          1 + static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(parent.knots.size()) - 2));
+      const size_t cut_b =
+          1 + static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(other.knots.size()) - 2));
+      Trajectory second;
+      for (size_t i = 0; i < cut_b; ++i) second.knots.push_back(si_->cloneState(other.knots[i]));
+      for (size_t i = cut_a; i < parent.knots.size(); ++i)
+        second.knots.push_back(si_->cloneState(parent.knots[i]));
+      freeTrajectory(child);
+      for (size_t i = 0; i < cut_a; ++i) child.knots.push_back(si_->cloneState(parent.knots[i]));
+      for (size_t i = cut_b; i < other.knots.size(); ++i)
+        child.knots.push_back(si_->cloneState(other.knots[i]));
+      if (second.knots.size() - 2 <= max_knots_)
+        offer(std::move(second));
+      else
+        freeTrajectory(second);
+      if (child.knots.size() - 2 > max_knots_) {
+        freeTrajectory(child);
+        return;
+      }
+      break;
+    }
+    case kRepair: {
+      // Repair the first collision of an infeasible member: a detour knot drawn around
+      // the last valid configuration before it, at growing distances.
+      std::vector<size_t> infeasible;
+      for (size_t i = 0; i < population_.size(); ++i) {
+        if (!population_[i].feasible && population_[i].last_valid != nullptr)
+          infeasible.push_back(i);
+      }
+      if (infeasible.empty() || interior() >= max_knots_) {
+        insertNear(
+            static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(child.knots.size()) - 2)));
+        break;
+      }
+      freeTrajectory(child);
+      const Trajectory& sick = population_[infeasible[static_cast<size_t>(
+          rng_.uniformInt(0, static_cast<int>(infeasible.size()) - 1))]];
+      child = copyTrajectory(sick);
+      const size_t seg = sick.last_valid_segment;
+      const double d = si_->distance(child.knots[seg], child.knots[seg + 1]);
+      ob::State* knot = sampleKnotNear(
+          sick.last_valid, std::max(d, 1e-3 * si_->getMaximumExtent()) * rng_.uniform01());
+      child.knots.insert(child.knots.begin() + static_cast<long>(seg) + 1, knot);
+      break;
+    }
+    case kRetarget:
+    case kCount: {
+      si_->freeState(child.knots.back());
+      child.knots.back() = newGoalState();
+      break;
+    }
+  }
+  offer(std::move(child));
+}
+
+bool RAMP::reanchor(const ob::State* start) {
+  if (start_ != nullptr && si_->equalStates(start_, start)) return false;
+  if (start_ == nullptr) start_ = si_->allocState();
+  si_->copyState(start_, start);
+  for (auto& t : population_) si_->copyState(t.knots.front(), start);
+  return true;
+}
+
+ob::PlannerStatus RAMP::solve(const ob::PlannerTerminationCondition& ptc) {
+  checkValidity();
+  if (dynamic_cast<const ob::GoalSampleableRegion*>(pdef_->getGoal().get()) == nullptr) {
+    OMPL_ERROR("%s: the goal must be a GoalSampleableRegion", getName().c_str());
+    return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+  }
+  // Re-read the start every cycle: the caller moves it to where the arm will be.
+  pis_.restart();
+  const ob::State* start = pis_.nextStart();
+  if (start == nullptr && start_ == nullptr) {
+    OMPL_ERROR("%s: no valid start state", getName().c_str());
+    return ob::PlannerStatus::INVALID_START;
+  }
+  if (start != nullptr) reanchor(start);
+  // A new planning cycle: the world may have changed, so every member is judged anew.
+  for (auto& t : population_) evaluate(t);
+  while (population_.size() < population_size_ && !ptc) {
+    Trajectory t = makeRandomTrajectory(start_);
+    evaluate(t);
+    population_.push_back(std::move(t));
+  }
+
+  unsigned long long first_feasible = 0;
+  bool have_feasible = false;
+  while (!ptc) {
+    const size_t b = bestIndex();
+    if (b < population_.size() && population_[b].feasible) {
+      if (!have_feasible) first_feasible = generations_;
+      have_feasible = true;
+      if (objective_->isSatisfied(ob::Cost(population_[b].cost)) ||
+          generations_ - first_feasible >= improvement_generations_) {
+        break;
+      }
+    }
+    generation();
+  }
+
+  const size_t b = bestIndex();
+  if (b >= population_.size()) return ob::PlannerStatus::TIMEOUT;
+  const Trajectory& best = population_[b];
+  auto path = std::make_shared<og::PathGeometric>(si_);
+  if (best.feasible) {
+    for (const ob::State* s : best.knots) path->append(s);
+    ob::PlannerSolution solution(path);
+    solution.setPlannerName(getName());
+    solution.setOptimized(objective_, ob::Cost(best.cost),
+                          objective_->isSatisfied(ob::Cost(best.cost)));
+    pdef_->addSolutionPath(solution);
+    return ob::PlannerStatus::EXACT_SOLUTION;
+  }
+  // No feasible member: the valid prefix of the best one, as an approximate solution.
+  for (size_t i = 0; i <= best.last_valid_segment; ++i) path->append(best.knots[i]);
+  path->append(best.last_valid);
+  double distance = 0.0;
+  pdef_->getGoal()->isSatisfied(best.last_valid, &distance);
+  pdef_->addSolutionPath(path, true, distance, getName());
+  return ob::PlannerStatus::APPROXIMATE_SOLUTION;
+}
+
+void RAMP::getPlannerData(ob::PlannerData& data) const {
+  ob::Planner::getPlannerData(data);
+  for (const auto& t : population_) {
+    for (size_t i = 0; i + 1 < t.knots.size(); ++i) {
+      if (i == 0) data.addStartVertex(ob::PlannerDataVertex(t.knots[0]));
+      data.addEdge(ob::PlannerDataVertex(t.knots[i]), ob::PlannerDataVertex(t.knots[i + 1]));
+    }
+    if (t.feasible) data.addGoalVertex(ob::PlannerDataVertex(t.knots.back()));
+  }
+}
+
+}  // namespace cgrasp

@@ -1,0 +1,3 @@
+cgrasp_add_test(test_planners
+  SOURCES test_ramp.cpp test_planner_registry.cpp
+  LIBS cgrasp::planners)

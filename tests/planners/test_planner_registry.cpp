@@ -1,0 +1,48 @@
+#include <ompl/base/SpaceInformation.h>
+#include <catch2/catch.hpp>
+
+#include "cgrasp/kinematics/ArmFile.h"
+#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/planners/PlannerRegistry.h"
+#include "cgrasp/state_spaces/ContinuumStateSpace.h"
+
+using namespace cgrasp;
+using Catch::Matchers::Contains;
+
+namespace {
+ompl::base::SpaceInformationPtr spaceInformation() {
+  auto space = std::make_shared<ContinuumStateSpace>(loadArm("octarm"));
+  auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+  si->setStateValidityChecker([](const ompl::base::State*) { return true; });
+  si->setup();
+  return si;
+}
+}  // namespace
+
+TEST_CASE("the registry allocates every planner it names, named as registered") {
+  const auto si = spaceInformation();
+  const auto names = PlannerRegistry::instance().names();
+  CHECK(names.size() >= 38);
+  for (const auto& name : names) {
+    const auto planner = PlannerRegistry::instance().allocate(name, si);
+    REQUIRE(planner != nullptr);
+    CHECK(planner->getName() == name);
+  }
+}
+
+TEST_CASE("planner parameters are set by name and checked") {
+  const auto si = spaceInformation();
+  auto planner = PlannerRegistry::instance().allocate("RRTConnect", si, {{"range", "0.25"}});
+  CHECK(planner->params().getParam("range")->getValue() == "0.25");
+  auto ramp = PlannerRegistry::instance().allocate("RAMP", si,
+                                                   parsePlannerParameters({"population_size=6"}));
+  CHECK(ramp->params().getParam("population_size")->getValue() == "6");
+  CHECK_THROWS_WITH(PlannerRegistry::instance().allocate("RRTConnect", si, {{"rnage", "0.2"}}),
+                    Contains("rnage") && Contains("range"));
+  CHECK_THROWS_WITH(PlannerRegistry::instance().allocate("RRTConnect", si, {{"range", "nan"}}),
+                    Contains("finite"));
+  CHECK_THROWS_WITH(PlannerRegistry::instance().allocate("NoSuchPlanner", si),
+                    Contains("NoSuchPlanner"));
+  CHECK_THROWS_AS(parsePlannerParameters({"range"}), InputError);
+  CHECK_THROWS_AS(parsePlannerParameters({"=3"}), InputError);
+}
