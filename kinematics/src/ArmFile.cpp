@@ -13,19 +13,27 @@ namespace cgrasp {
 
 namespace {
 
-// The paper's printed OctArm ranges (Sec. VI) in SI. The paper gives no tube radii:
-// 45, 35 and 25 mm are assumptions read off the tapering OctArm in its photographs.
+// The paper's printed OctArm ranges (Sec. VI) in SI. The paper gives no tube radii and
+// no rates: 45, 35 and 25 mm radii are assumptions read off the tapering OctArm in its
+// photographs; the rates are assumptions that reproduce its slow open-loop execution
+// (tens of seconds per grasp, Table II).
 const char* const kOctArmYaml = R"(name: octarm
 sections:            # base first; paper, Sec. VI, converted from cm to m
   - kappa: [-1.89, 2.28]     # 1/m
     length: [0.28, 0.42]     # m
     radius: 0.045            # m, assumed (not in the paper)
+    kappa_rate: 0.5          # 1/(m s), assumed: a slow open-loop pneumatic arm
+    length_rate: 0.02        # m/s, assumed
   - kappa: [3.27, 3.79]
     length: [0.265, 0.44]
     radius: 0.035
+    kappa_rate: 0.5
+    length_rate: 0.02
   - kappa: [-4.50, 8.08]
     length: [0.325, 0.535]
     radius: 0.025
+    kappa_rate: 1.0
+    length_rate: 0.02
 )";
 
 class ArmParser {

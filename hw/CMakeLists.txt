@@ -1,0 +1,3 @@
+cgrasp_add_module(hw
+  SOURCES src/TimeParameterization.cpp src/TrajectorySink.cpp
+  PUBLIC_DEPS cgrasp::kinematics)
