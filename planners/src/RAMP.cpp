@@ -116,6 +116,7 @@ void RAMP::evaluate(Trajectory& t) {
     if (!si_->checkMotion(t.knots[i], t.knots[i + 1], last_valid)) {
       t.feasible = false;
       t.collision_at = travelled + last_valid.second * segment;
+      t.collision_fraction = last_valid.second;
       t.last_valid = si_->cloneState(scratch);
       t.last_valid_segment = i;
       break;
@@ -135,6 +136,14 @@ void RAMP::evaluate(Trajectory& t) {
     t.cost = std::numeric_limits<double>::infinity();
     t.fitness = 1.0 / (length + penalty_ / std::max(t.collision_at, 1e-9));
   }
+}
+
+size_t RAMP::tournament() {
+  const auto pick = [this] {
+    return static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(population_.size()) - 1));
+  };
+  const size_t a = pick(), b = pick();
+  return population_[a].fitness >= population_[b].fitness ? a : b;
 }
 
 size_t RAMP::bestIndex() const {
@@ -261,9 +270,31 @@ void RAMP::generation() {
           rng_.uniformInt(0, static_cast<int>(infeasible.size()) - 1))]];
       child = copyTrajectory(sick);
       const size_t seg = sick.last_valid_segment;
+      // A detour knot around the collision: valid states drawn at growing radii around
+      // the first invalid configuration on the segment, the smallest radius that has one.
+      ob::State* hit = si_->allocState();
       const double d = si_->distance(child.knots[seg], child.knots[seg + 1]);
-      ob::State* knot = sampleKnotNear(
-          sick.last_valid, std::max(d, 1e-3 * si_->getMaximumExtent()) * rng_.uniform01());
+      const double past = std::min(
+          1.0, sick.collision_fraction + 1e-3 * si_->getMaximumExtent() / std::max(d, 1e-12));
+      si_->getStateSpace()->interpolate(child.knots[seg], child.knots[seg + 1], past, hit);
+      // Prefer a bridge (valid motions to and from the knot); else keep the first valid knot.
+      ob::State* knot = si_->allocState();
+      ob::State* fallback = nullptr;
+      bool bridged = false;
+      for (double radius = 2e-2 * si_->getMaximumExtent();
+           !bridged && radius <= si_->getMaximumExtent(); radius *= 2.0) {
+        for (int attempt = 0; attempt < 4 && !bridged; ++attempt) {
+          sampler_->sampleUniformNear(knot, hit, radius);
+          si_->enforceBounds(knot);
+          if (!si_->isValid(knot)) continue;
+          if (fallback == nullptr) fallback = si_->cloneState(knot);
+          bridged = si_->checkMotion(child.knots[seg], knot) &&
+                    si_->checkMotion(knot, child.knots[seg + 1]);
+        }
+      }
+      if (!bridged && fallback != nullptr) si_->copyState(knot, fallback);
+      if (fallback != nullptr) si_->freeState(fallback);
+      si_->freeState(hit);
       child.knots.insert(child.knots.begin() + static_cast<long>(seg) + 1, knot);
       break;
     }
@@ -309,8 +340,24 @@ ob::PlannerStatus RAMP::solve(const ob::PlannerTerminationCondition& ptc) {
 
   unsigned long long first_feasible = 0;
   bool have_feasible = false;
+  double best_fitness = 0.0;
+  unsigned long long improved_at = generations_;
   while (!ptc) {
     const size_t b = bestIndex();
+    if (population_[b].fitness > best_fitness * (1.0 + 1e-9)) {
+      best_fitness = population_[b].fitness;
+      improved_at = generations_;
+    } else if (generations_ - improved_at > stagnation_generations_) {
+      // A stagnant population (every member stuck behind the same obstacle): keep the
+      // best, redraw the rest, as random immigrants do in a genetic algorithm.
+      for (size_t i = 0; i < population_.size(); ++i) {
+        if (i == b) continue;
+        freeTrajectory(population_[i]);
+        population_[i] = makeRandomTrajectory(start_);
+        evaluate(population_[i]);
+      }
+      improved_at = generations_;
+    }
     if (b < population_.size() && population_[b].feasible) {
       if (!have_feasible) first_feasible = generations_;
       have_feasible = true;

@@ -26,10 +26,13 @@
 /// and manipulability, because time parameterisation is the hardware layer's job;
 /// feasibility is decided by the (certified) motion validator instead of a swept-volume
 /// test at control rate; new knots are drawn near the segment or knot they replace
-/// rather than anywhere in the workspace, which matters in a 6-D space; a further
+/// rather than anywhere in the workspace, which matters in a 6-D space; parents are
+/// chosen by binary tournament rather than uniformly, which the original's random
+/// choice lacks and a 6-D search needs for selection pressure; a further
 /// "retarget" operator redraws a member's goal from the goal region (the T-RO paper's
-/// partially specified goals); sub-populations are not used; sensing and control cycles
-/// belong to the caller (call solve() once per planning cycle).
+/// partially specified goals); a population that has not improved for 500 generations
+/// keeps its best member and redraws the others; sub-populations are not used; sensing and control
+/// cycles belong to the caller (call solve() once per planning cycle).
 #pragma once
 
 #include <ompl/base/Planner.h>
@@ -75,6 +78,7 @@ class RAMP : public ompl::base::Planner {
     double fitness = 0.0;
     ompl::base::State* last_valid = nullptr;  ///< last valid state before the collision
     size_t last_valid_segment = 0;
+    double collision_fraction = 0.0;  ///< where on that segment the collision starts
   };
 
   Trajectory makeRandomTrajectory(const ompl::base::State* start);
@@ -85,6 +89,8 @@ class RAMP : public ompl::base::Planner {
   void generation();
   void offer(Trajectory child);
   size_t bestIndex() const;
+  /// Binary tournament: the fitter of two random members.
+  size_t tournament();
   ompl::base::State* sampleKnotNear(const ompl::base::State* centre, double distance);
   ompl::base::State* newGoalState();
   bool reanchor(const ompl::base::State* start);
@@ -99,6 +105,7 @@ class RAMP : public ompl::base::Planner {
   double penalty_ = 1e3;
   unsigned int improvement_generations_ = 0;
   unsigned long long generations_ = 0;
+  unsigned long long stagnation_generations_ = 500;
 };
 
 }  // namespace cgrasp
