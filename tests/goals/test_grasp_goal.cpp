@@ -1,0 +1,175 @@
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <catch2/catch.hpp>
+#include <set>
+#include <thread>
+
+#include "GraspCheck.h"
+#include "cgrasp/goals/GraspGoal.h"
+#include "cgrasp/kinematics/ArmFile.h"
+#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/state_spaces/ContinuumStateSpace.h"
+
+using namespace cgrasp;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using V = Eigen::Vector2d;
+
+namespace {
+
+// A reachable object circle: the one a case-1 configuration wraps (several cases feasible).
+GraspSet freeSpaceProblem(const Arm& arm) {
+  const Configuration q{{-1.0, 3.5, -4.0}, {0.35, 0.35, 0.50}};
+  const auto tips = planarTips(q);
+  GraspOptions o;
+  o.wrap = 0.5;
+  return solveGrasps(arm, ObjectCircle{test::centreOf(tips[2], q.kappa[2]), 0.25}, o);
+}
+
+template <class P>
+ob::PlannerPtr make(const ob::SpaceInformationPtr& si) {
+  return std::make_shared<P>(si);
+}
+
+void planTo(ob::PlannerPtr (*alloc)(const ob::SpaceInformationPtr&)) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const Arm arm = loadArm("octarm");
+  const GraspSet set = freeSpaceProblem(arm);
+  REQUIRE(set.anyFeasible());
+  auto space = std::make_shared<ContinuumStateSpace>(arm);
+  og::SimpleSetup ss(space);
+  ss.setStateValidityChecker([](const ob::State*) { return true; });
+  ob::ScopedState<> start(space);
+  space->setConfiguration(start.get(), Configuration{{0.0, 3.5, 0.0}, {0.30, 0.30, 0.40}});
+  ss.setStartState(start);
+  GraspGoal::Options go;
+  go.count = 32;
+  auto goal = std::make_shared<GraspGoal>(ss.getSpaceInformation(), std::vector<GraspSet>{set}, go);
+  ss.setGoal(goal);
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(ss.getSpaceInformation());
+  objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+  ss.setOptimizationObjective(objective);
+  ss.setPlanner(alloc(ss.getSpaceInformation()));
+  const ob::PlannerStatus status = ss.solve(20.0);
+  REQUIRE(status == ob::PlannerStatus::EXACT_SOLUTION);
+  REQUIRE(ss.haveExactSolutionPath());
+  const auto& path = ss.getSolutionPath();
+  CHECK(space->distance(path.getState(0), start.get()) < 1e-12);
+  const ob::State* last = path.getState(path.getStateCount() - 1);
+  CHECK(goal->isSatisfied(last));
+  const int grasp_case = goal->caseOf(last);
+  CHECK(grasp_case >= 1);
+  CHECK(grasp_case <= 6);
+  CHECK(set.report(grasp_case).feasible);
+  const Configuration q = space->configuration(last);
+  GraspConfiguration g = goal->entries()[goal->nearestGoal(last)].grasp;
+  g.q = q;  // re-check the state the planner ended on, not the stored copy
+  const auto tips = planarTips(q);
+  for (int i = 0; i < 4; ++i) g.points[static_cast<size_t>(i)] = tips[static_cast<size_t>(i)].point;
+  test::requireGrasp(arm, set.circles, set.wrap, g);
+}
+
+}  // namespace
+
+TEST_CASE("GraspGoal stores a finite spread of goals and answers consistently") {
+  const Arm arm = loadArm("octarm");
+  // Two object circles: the case-1 one and the one a case-5 configuration wraps.
+  const Configuration q5{{-1.0, 3.5, 3.5}, {0.35, 0.40, 0.50}};
+  GraspOptions o;
+  o.wrap = 0.5;
+  const std::vector<GraspSet> sets{
+      freeSpaceProblem(arm),
+      solveGrasps(arm, ObjectCircle{test::centreOf(planarTips(q5)[1], 3.5), 1.0 / 3.5}, o)};
+  auto space = std::make_shared<ContinuumStateSpace>(arm);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setup();
+  GraspGoal::Options go;
+  go.count = 40;
+  GraspGoal goal(si, sets, go);
+  int feasible = 0;
+  for (const auto& set : sets) {
+    for (const auto& c : set.cases) feasible += c.feasible ? 1 : 0;
+  }
+  REQUIRE(feasible >= 2);
+  REQUIRE(sets[1].report(5).feasible);
+  CHECK(goal.maxSampleCount() == goal.entries().size());
+  CHECK(goal.maxSampleCount() >= 2);
+  CHECK(goal.maxSampleCount() <= 40 + 8);
+  std::set<std::pair<int, int>> cases;
+  for (const auto& e : goal.entries()) {
+    cases.insert({e.set_index, e.grasp.grasp_case});
+    const GraspSet& set = sets[static_cast<size_t>(e.set_index)];
+    test::requireGrasp(arm, set.circles, set.wrap, e.grasp);
+  }
+  CHECK(static_cast<int>(cases.size()) == feasible);  // every feasible case is represented
+  // Deterministic for a seed.
+  GraspGoal again(si, sets, go);
+  REQUIRE(again.entries().size() == goal.entries().size());
+  for (size_t i = 0; i < goal.entries().size(); ++i) {
+    CHECK(space->distance(goal.goalState(i), again.goalState(i)) == 0.0);
+  }
+  // distanceGoal is the exact distance to the stored set; isSatisfied agrees with it.
+  ob::ScopedState<> s(space);
+  std::mt19937 rng(2);
+  auto sampler = space->allocDefaultStateSampler();
+  for (int i = 0; i < 200; ++i) {
+    sampler->sampleUniform(s.get());
+    double d = 0.0;
+    const bool sat = goal.isSatisfied(s.get(), &d);
+    double brute = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < goal.entries().size(); ++k)
+      brute = std::min(brute, space->distance(s.get(), goal.goalState(k)));
+    CHECK(d == brute);
+    CHECK(sat == (d <= goal.getThreshold()));
+    CHECK(goal.caseOf(s.get()) ==
+          (sat ? goal.entries()[goal.nearestGoal(s.get())].grasp.grasp_case : 0));
+  }
+  for (size_t k = 0; k < goal.entries().size(); ++k) {
+    CHECK(goal.isSatisfied(goal.goalState(k)));
+    CHECK(goal.caseOf(goal.goalState(k)) == goal.entries()[k].grasp.grasp_case);
+  }
+  // sampleGoal round-robins over the set from several threads without tearing.
+  std::vector<std::thread> threads;
+  std::atomic<int> bad{0};
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&]() {
+      ob::State* st = si->allocState();
+      for (int i = 0; i < 500; ++i) {
+        goal.sampleGoal(st);
+        if (!goal.isSatisfied(st)) ++bad;
+      }
+      si->freeState(st);
+    });
+  }
+  for (auto& t : threads) t.join();
+  CHECK(bad == 0);
+  // No feasible case: refused.
+  const GraspSet none = solveGrasps(arm, ObjectCircle{V(3.0, 3.0), 0.2});
+  CHECK_THROWS_AS(GraspGoal(si, {none}, go), InputError);
+}
+
+TEST_CASE("GraspGoal with RRTConnect") {
+  planTo(make<og::RRTConnect>);
+}
+TEST_CASE("GraspGoal with BITstar") {
+  planTo(make<og::BITstar>);
+}
+TEST_CASE("GraspGoal with PRM") {
+  planTo(make<og::PRM>);
+}
+TEST_CASE("GraspGoal with FMT") {
+  planTo(make<og::FMT>);
+}
+TEST_CASE("GraspGoal with RRTstar") {
+  planTo(make<og::RRTstar>);
+}
+TEST_CASE("GraspGoal with KPIECE1") {
+  planTo(make<og::KPIECE1>);
+}
