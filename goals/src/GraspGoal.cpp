@@ -31,11 +31,17 @@ GraspGoal::GraspGoal(const ob::SpaceInformationPtr& si, const std::vector<GraspS
     for (size_t i = 0; i < f; ++i) {
       const size_t share = std::max<size_t>(1, quota / f + (i < quota % f ? 1 : 0));
       const std::uint64_t seed = options.seed * 1000003u + e * 101u + i;
-      for (const auto& g : report.families[i]->enumerate(static_cast<int>(share), seed)) {
+      const size_t offered = options.admit ? share * std::max(1U, options.oversample) : share;
+      size_t kept = 0;
+      for (const auto& g : report.families[i]->enumerate(static_cast<int>(offered), seed)) {
+        if (kept == share) break;
+        if (options.admit && !options.admit(g)) continue;
         entries_.push_back({g, feasible[e].first});
+        ++kept;
       }
     }
   }
+  if (entries_.empty()) throw InputError("GraspGoal: no grasping configuration is admitted");
   for (const auto& entry : entries_) {
     ob::State* st = si->allocState();
     space->setConfiguration(st, entry.grasp.q);

@@ -7,6 +7,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <set>
 #include <thread>
@@ -172,4 +173,32 @@ TEST_CASE("GraspGoal with RRTstar") {
 }
 TEST_CASE("GraspGoal with KPIECE1") {
   planTo(make<og::KPIECE1>);
+}
+
+TEST_CASE("an admission filter keeps only accepted grasps, spread over the cases it accepts") {
+  const Arm arm = loadArm("octarm");
+  const GraspSet set = freeSpaceProblem(arm);
+  auto space = std::make_shared<ContinuumStateSpace>(arm);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([](const ob::State*) { return true; });
+  si->setup();
+  GraspGoal::Options all;
+  all.count = 48;
+  const GraspGoal unfiltered(si, {set}, all);
+  // Admit the grasps whose first section bends less than the median one.
+  std::vector<double> kappa1;
+  for (const auto& e : unfiltered.entries()) kappa1.push_back(e.grasp.q.kappa[0]);
+  std::nth_element(kappa1.begin(), kappa1.begin() + static_cast<long>(kappa1.size() / 2),
+                   kappa1.end());
+  const double median = kappa1[kappa1.size() / 2];
+  GraspGoal::Options filtered = all;
+  filtered.admit = [median](const GraspConfiguration& g) { return g.q.kappa[0] < median; };
+  const GraspGoal goal(si, {set}, filtered);
+  REQUIRE_FALSE(goal.entries().empty());
+  for (const auto& e : goal.entries()) CHECK(e.grasp.q.kappa[0] < median);
+  CHECK(goal.maxSampleCount() == goal.entries().size());
+
+  GraspGoal::Options none = all;
+  none.admit = [](const GraspConfiguration&) { return false; };
+  CHECK_THROWS_AS(GraspGoal(si, {set}, none), InputError);
 }

@@ -18,6 +18,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "cgrasp/goals/GraspCases.h"
@@ -32,6 +33,12 @@ class GraspGoal : public ompl::base::GoalSampleableRegion {
     unsigned int count = 64;
     std::uint64_t seed = 1;
     double threshold = 1e-9;  ///< ball radius in the state space's metric
+    /// Keeps only the configurations this accepts (e.g. those a scene leaves free of
+    /// collision); empty keeps all.
+    std::function<bool(const GraspConfiguration&)> admit;
+    /// With `admit`, each family offers `oversample` times its share, spread as usual, and
+    /// the first admitted ones up to the share are stored.
+    unsigned int oversample = 8;
   };
 
   /// One stored goal: the grasping configuration and which grasp set it came from.
@@ -41,7 +48,8 @@ class GraspGoal : public ompl::base::GoalSampleableRegion {
   };
 
   /// The space information's state space must be a ContinuumStateSpace of the arm the
-  /// sets were solved for. Throws InputError when no set has a feasible case.
+  /// sets were solved for. Throws InputError when no set has a feasible case or `admit`
+  /// accepts none of the configurations offered.
   GraspGoal(const ompl::base::SpaceInformationPtr& si, const std::vector<GraspSet>& sets,
             const Options& options);
   GraspGoal(const ompl::base::SpaceInformationPtr& si, const std::vector<GraspSet>& sets)

@@ -1,0 +1,131 @@
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cgrasp/validity/ExactPlanarChecker.h"
+#include "cgrasp/validity/Scene.h"
+
+using namespace cgrasp;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+Run run(const std::string& args) {
+  const auto err_path = std::filesystem::temp_directory_path() / "cgrasp_check_stderr.txt";
+  const std::string cmd = std::string(CGRASP_CLI) + " " + args + " 2>" + err_path.string();
+  Run r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  char buf[4096];
+  size_t n = 0;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err_path);
+  std::stringstream text;
+  text << e.rdbuf();
+  r.err = text.str();
+  return r;
+}
+
+std::string writeConfigs(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+const std::string kScene = std::string(CGRASP_SOURCE_DIR) + "/data/scenes/example.yaml";
+
+}  // namespace
+
+TEST_CASE("cgrasp check reports validity, clearance and hits per configuration") {
+  // The start (valid), one through the can, one outside section 2's range, one curled onto
+  // itself so that sections 1 and 3 meet.
+  const std::string configs = writeConfigs("cgrasp_check_configs.json", R"([
+    {"kappa": [0.0, 3.5, 0.0], "length": [0.30, 0.30, 0.40]},
+    {"kappa": [0.92, 3.71, 7.23], "length": [0.33, 0.42, 0.47]},
+    {"kappa": [0.0, 1.0, 0.0], "length": [0.30, 0.30, 0.40]}
+  ])");
+  const Scene scene = loadScene(kScene);
+  const ExactPlanarChecker exact(scene);
+  for (const std::string checker : {"exact", "fcl"}) {
+    const Run r = run("check --scene " + kScene + " --configs " + configs + " --checker " +
+                      checker + " --json");
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& res = j.at("results");
+    REQUIRE(res.size() == 3);
+    REQUIRE(res[0]["valid"] == true);
+    REQUIRE(res[0]["hits"].empty());
+    REQUIRE(res[0]["clearance"].get<double>() > 0.0);
+    REQUIRE(res[0]["clearance"].get<double>() ==
+            Approx(exact.margins(scene.start).min()).margin(checker == "exact" ? 1e-12 : 1.1e-3));
+    for (size_t k = 1; k < 3; ++k) REQUIRE(res[k]["valid"] == false);
+    REQUIRE(res[2]["hits"] == nlohmann::json::array({"limits"}));
+    REQUIRE(res[1]["clearance"].get<double>() < 0.0);
+    REQUIRE(res[1]["hits"] == nlohmann::json::array({"can"}));
+  }
+}
+
+TEST_CASE("cgrasp check names self-contact, with an arm file relative to the scene") {
+  const auto dir = std::filesystem::temp_directory_path() / "cgrasp_check_self";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "curly.yaml") << R"(name: curly
+sections:
+  - {kappa: [-12, 12], length: [0.2, 0.5], radius: 0.04}
+  - {kappa: [-12, 12], length: [0.2, 0.5], radius: 0.03}
+  - {kappa: [-12, 12], length: [0.2, 0.5], radius: 0.02}
+)";
+  std::ofstream(dir / "scene.yaml") << R"(arm: curly.yaml
+start: {kappa: [0, 0, 0], length: [0.3, 0.3, 0.3]}
+target: t
+objects:
+  - {id: t, circle: {center: [2, 2], radius: 0.1}}
+)";
+  const std::string configs = writeConfigs("cgrasp_check_self.json", R"([
+    {"kappa": [12, 12, 12], "length": [0.5, 0.5, 0.5]}])");
+  const Run r =
+      run("check --scene " + (dir / "scene.yaml").string() + " --configs " + configs + " --json");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["results"][0]["valid"] == false);
+  REQUIRE(j["results"][0]["hits"] == nlohmann::json::array({"self"}));
+  REQUIRE(j["results"][0]["clearance"].get<double>() < 0.0);
+}
+
+TEST_CASE("cgrasp check: bad input exits 2 with a one-line message") {
+  auto bad = [](const std::string& args, const std::string& fragment) {
+    const Run r = run(args);
+    INFO(args << "\n" << r.err);
+    REQUIRE(r.code == 2);
+    REQUIRE(r.err.find(fragment) != std::string::npos);
+    REQUIRE(std::count(r.err.begin(), r.err.end(), '\n') <= 1);
+  };
+  const std::string good = writeConfigs("cgrasp_check_good.json",
+                                        R"([{"kappa": [0, 3.5, 0], "length": [0.3, 0.3, 0.4]}])");
+  bad("check --scene /nonexistent.yaml --configs " + good + " --json", "/nonexistent.yaml");
+  bad("check --scene " + kScene + " --configs /nonexistent.json --json", "/nonexistent.json");
+  const std::string malformed = writeConfigs("cgrasp_check_bad1.json", "[{\"kappa\": [0, 3.5");
+  bad("check --scene " + kScene + " --configs " + malformed + " --json", "malformed JSON");
+  const std::string count =
+      writeConfigs("cgrasp_check_bad2.json", R"([{"kappa": [0, 3.5], "length": [0.3, 0.3, 0.4]}])");
+  bad("check --scene " + kScene + " --configs " + count + " --json", "[0].kappa: expected 3");
+  const std::string nan = writeConfigs("cgrasp_check_bad3.json",
+                                       R"([{"kappa": [0, 3.5, null], "length": [0.3, 0.3, 0.4]}])");
+  bad("check --scene " + kScene + " --configs " + nan + " --json", "[0].kappa[2]");
+  const std::string key = writeConfigs(
+      "cgrasp_check_bad4.json", R"([{"kappa": [0, 3.5, 0], "length": [0.3, 0.3, 0.4], "phi": 1}])");
+  bad("check --scene " + kScene + " --configs " + key + " --json", "[0].phi: unknown key");
+  bad("check --scene " + kScene + " --configs " + good + " --checker magic --json", "magic");
+}

@@ -1,0 +1,270 @@
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <catch2/catch.hpp>
+#include <random>
+#include <thread>
+
+#include "RandomScenes.h"
+#include "cgrasp/kinematics/MotionBounds.h"
+#include "cgrasp/kinematics/PlanarKinematics.h"
+#include "cgrasp/validity/CertifiedMotionValidator.h"
+#include "cgrasp/validity/ExactPlanarChecker.h"
+#include "cgrasp/validity/FclChecker.h"
+#include "cgrasp/validity/StateValidity.h"
+
+using namespace cgrasp;
+namespace ob = ompl::base;
+
+namespace {
+
+struct Setup {
+  ContinuumStateSpacePtr space;
+  ob::SpaceInformationPtr si;
+  CollisionCheckerPtr checker;
+  std::shared_ptr<CertifiedMotionValidator> certified;
+
+  explicit Setup(CollisionCheckerPtr c) : checker(std::move(c)) {
+    space = std::make_shared<ContinuumStateSpace>(checker->scene().arm);
+    si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(std::make_shared<ContinuumValidityChecker>(si, checker));
+    certified = std::make_shared<CertifiedMotionValidator>(si, checker);
+    si->setMotionValidator(certified);
+    si->setup();
+  }
+  ob::ScopedState<> state(const Configuration& q) const {
+    ob::ScopedState<> s(space);
+    space->setConfiguration(s.get(), q);
+    return s;
+  }
+};
+
+Configuration nearby(const Arm& arm, const Configuration& a, double scale, std::mt19937& rng) {
+  Configuration b = a;
+  for (int i = 0; i < arm.sectionCount(); ++i) {
+    const SectionSpec& s = arm.section(i);
+    b.kappa[i] = std::clamp(a.kappa[i] + scale * test::uniform(rng, -1, 1) * s.kappa.width(),
+                            s.kappa.min, s.kappa.max);
+    b.length[i] = std::clamp(a.length[i] + scale * test::uniform(rng, -1, 1) * s.length.width(),
+                             s.length.min, s.length.max);
+  }
+  return b;
+}
+
+/// Worst margins along the motion, sampled densely with the exact checker.
+Margins sampledWorst(const ExactPlanarChecker& exact, const Configuration& a,
+                     const Configuration& b, int samples) {
+  Margins worst{1e300, 1e300, 1e300};
+  for (int k = 0; k <= samples; ++k) {
+    const Margins m = exact.margins(interpolate(a, b, static_cast<double>(k) / samples));
+    worst.objects = std::min(worst.objects, m.objects);
+    worst.target = std::min(worst.target, m.target);
+    worst.self = std::min(worst.self, m.self);
+  }
+  return worst;
+}
+
+/// The OctArm's ranges with slender 5 mm tubes.
+Arm slenderOctArm() {
+  std::vector<SectionSpec> sections = loadArm("octarm").sections();
+  for (auto& s : sections) s.radius = 0.005;
+  return Arm("slender", sections);
+}
+
+/// A scene with one tiny obstacle and a far target.
+Scene thinObstacleScene(const Eigen::Vector2d& where, double radius,
+                        const Arm& arm = loadArm("octarm")) {
+  Scene scene(arm);
+  scene.objects.push_back(SceneObject::makeCircle("pin", where, radius));
+  scene.objects.push_back(SceneObject::makeCircle("target", {3.0, 3.0}, 0.05));
+  scene.target = "target";
+  scene.source = "thin obstacle";
+  return scene;
+}
+
+}  // namespace
+
+TEST_CASE("certified motions are collision-free under dense sampling") {
+  std::mt19937 rng(31);
+  int certified = 0, rejected = 0;
+  for (int s = 0; s < 30; ++s) {
+    const Scene scene = test::randomScene(rng);
+    auto exact = std::make_shared<ExactPlanarChecker>(scene);
+    const Setup setup(exact);
+    for (int k = 0; k < 40; ++k) {
+      const Configuration a = test::randomConfiguration(scene.arm, rng);
+      if (!exact->isValid(a)) continue;
+      const Configuration b = nearby(scene.arm, a, k % 2 ? 0.3 : 0.05, rng);
+      const MotionCertificate cert = setup.certified->certify(a, b);
+      REQUIRE(cert.checks >= 1);
+      if (!cert.valid) {
+        ++rejected;
+        continue;
+      }
+      ++certified;
+      const Margins worst = sampledWorst(*exact, a, b, 600);
+      INFO("scene " << s << " motion " << k);
+      REQUIRE(worst.objects >= -kContactTolerance);
+      REQUIRE(worst.self >= -kContactTolerance);
+      REQUIRE(worst.target >= -setup.certified->options().target_forgiveness - kContactTolerance);
+    }
+  }
+  REQUIRE(certified > 100);
+  REQUIRE(rejected > 20);
+}
+
+TEST_CASE("motions certified with the FCL checker's margins are collision-free too") {
+  std::mt19937 rng(32);
+  int certified = 0;
+  for (int s = 0; s < 10; ++s) {
+    const Scene scene = test::randomScene(rng);
+    const ExactPlanarChecker exact(scene);
+    const Setup setup(std::make_shared<FclChecker>(scene));
+    for (int k = 0; k < 15; ++k) {
+      const Configuration a = test::randomConfiguration(scene.arm, rng);
+      if (!exact.isValid(a)) continue;
+      const Configuration b = nearby(scene.arm, a, 0.2, rng);
+      if (!setup.certified->certify(a, b).valid) continue;
+      ++certified;
+      const Margins worst = sampledWorst(exact, a, b, 400);
+      REQUIRE(worst.objects >= -kContactTolerance);
+      REQUIRE(worst.self >= -kContactTolerance);
+      REQUIRE(worst.target >= -1e-3 - kContactTolerance);
+    }
+  }
+  REQUIRE(certified > 10);
+}
+
+TEST_CASE("a thin obstacle crossed by a fast sweep: DiscreteMotionValidator misses, ours catches") {
+  // OMPL's discrete validator samples every 1% of the space's extent (2.8 cm of the scaled
+  // metric for the OctArm's ranges). Where the tip travels further than its tube's diameter
+  // between two samples, a 1 mm pin on its path between them is never seen. The OctArm's
+  // 50 mm tip tube rarely allows that (no gap in 3000 random sweeps); a slender arm with
+  // the same ranges and 5 mm tubes does. Search random sweeps for such a gap.
+  const Arm arm = slenderOctArm();
+  const Setup probe(std::make_shared<ExactPlanarChecker>(thinObstacleScene({3, 0}, 0.001, arm)));
+  std::mt19937 rng(35);
+  bool found = false;
+  for (int trial = 0; trial < 3000 && !found; ++trial) {
+    const Configuration a = test::randomConfiguration(arm, rng);
+    const Configuration b = test::randomConfiguration(arm, rng);
+    const auto sa = probe.state(a), sb = probe.state(b);
+    const unsigned steps = probe.space->validSegmentCount(sa.get(), sb.get());
+    for (unsigned j = 0; j < steps && !found; ++j) {
+      const double t = (j + 0.5) / steps;
+      const Eigen::Vector2d pin = planarTips(interpolate(a, b, t)).back().point;
+      const Scene scene = thinObstacleScene(pin, 0.001, arm);
+      auto exact = std::make_shared<ExactPlanarChecker>(scene);
+      bool samples_clear = true;
+      for (unsigned k = 0; k <= steps && samples_clear; ++k) {
+        samples_clear = exact->isValid(interpolate(a, b, static_cast<double>(k) / steps));
+      }
+      if (!samples_clear) continue;
+      found = true;
+      INFO("trial " << trial << ", discrete validator steps: " << steps);
+      REQUIRE_FALSE(exact->isValid(interpolate(a, b, t)));  // the sweep does hit the pin
+      const Setup setup(exact);
+      ob::DiscreteMotionValidator discrete(setup.si);
+      const auto s1 = setup.state(a), s2 = setup.state(b);
+      REQUIRE(setup.space->validSegmentCount(s1.get(), s2.get()) == steps);
+      CHECK(discrete.checkMotion(s1.get(), s2.get()));                // missed
+      CHECK_FALSE(setup.certified->checkMotion(s1.get(), s2.get()));  // caught
+      // The FCL-based certificate catches it as well.
+      const Setup with_fcl(std::make_shared<FclChecker>(scene));
+      CHECK_FALSE(with_fcl.certified->checkMotion(s1.get(), s2.get()));
+      // OMPL's three-argument semantics: a valid state before the contact.
+      std::pair<ob::State*, double> last(setup.si->allocState(), -1.0);
+      REQUIRE_FALSE(setup.certified->checkMotion(s1.get(), s2.get(), last));
+      REQUIRE(last.second >= 0.0);
+      REQUIRE(last.second < t);
+      REQUIRE(setup.si->isValid(last.first));
+      setup.si->freeState(last.first);
+      std::pair<ob::State*, double> no_state(nullptr, -1.0);
+      REQUIRE_FALSE(setup.certified->checkMotion(s1.get(), s2.get(), no_state));
+      REQUIRE(no_state.second >= 0.0);
+      REQUIRE(no_state.second <= 1.0);
+      REQUIRE(setup.certified->getInvalidMotionCount() == 3);
+      REQUIRE(setup.certified->getValidMotionCount() == 0);
+    }
+  }
+  REQUIRE(found);
+}
+
+TEST_CASE("thin obstacles anywhere on fast sweeps are caught") {
+  std::mt19937 rng(33);
+  int caught = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Arm arm = loadArm("octarm");
+    const Configuration a = test::randomConfiguration(arm, rng);
+    Configuration b = test::randomConfiguration(arm, rng);
+    const double t = test::uniform(rng, 0.05, 0.95);
+    const int section = static_cast<int>(rng() % 3);
+    const Configuration mid = interpolate(a, b, t);
+    const Eigen::Vector2d pin =
+        planarPointOnSection(mid, section, test::uniform(rng, 0.0, 1.0) * mid.length[section])
+            .point;
+    const Scene scene = thinObstacleScene(pin, 0.0005);
+    auto exact = std::make_shared<ExactPlanarChecker>(scene);
+    if (!exact->isValid(a) || !exact->isValid(b) || exact->margins(a).self < 0) continue;
+    const Setup setup(exact);
+    REQUIRE_FALSE(setup.certified->certify(a, b).valid);
+    ++caught;
+  }
+  REQUIRE(caught > 100);  // the rest put the pin where a or b touches it
+}
+
+TEST_CASE("the approach to a grasp that touches the target terminates and is valid") {
+  // End configuration touching a target polygon exactly with its tip section.
+  const Configuration goal({0.5, 3.5, 6.0}, {0.35, 0.30, 0.45});
+  const auto tips = planarTips(goal);
+  const Arc arc = Arc::fromHeading(tips[2].point, tips[2].heading, goal.kappa[2], goal.length[2]);
+  const double u = 0.5 * goal.length[2];
+  const Eigen::Vector2d p = arc.pointAt(u), t = arc.tangentAt(u);
+  const Eigen::Vector2d inward(-t.y(), t.x());  // kappa > 0: the centre side
+  Scene scene(loadArm("octarm"));
+  const Eigen::Vector2d v = p + scene.arm.section(2).radius * inward;
+  scene.objects.push_back(SceneObject::makePolygon(
+      "box", {v, v + 0.04 * inward + 0.02 * t, v + 0.04 * inward - 0.02 * t}));
+  scene.target = "box";
+  for (const CollisionCheckerPtr& checker :
+       {CollisionCheckerPtr(std::make_shared<ExactPlanarChecker>(scene)),
+        CollisionCheckerPtr(std::make_shared<FclChecker>(scene))}) {
+    REQUIRE(checker->isValid(goal));
+    REQUIRE(std::abs(checker->margins(goal).target) < 1e-9);
+    const Setup setup(checker);
+    const Configuration start({0.5, 3.5, 2.0}, {0.35, 0.30, 0.45});
+    REQUIRE(checker->isValid(start));
+    const MotionCertificate cert = setup.certified->certify(start, goal);
+    INFO(checker->name() << ": " << cert.checks << " checks");
+    REQUIRE(cert.valid);
+    REQUIRE(cert.checks < 2000);
+  }
+}
+
+TEST_CASE("motion verdicts from two threads equal those from one") {
+  std::mt19937 rng(34);
+  const Scene scene = test::randomScene(rng);
+  auto exact = std::make_shared<ExactPlanarChecker>(scene);
+  const Setup setup(exact);
+  std::vector<std::pair<Configuration, Configuration>> motions;
+  while (motions.size() < 300) {
+    const Configuration a = test::randomConfiguration(scene.arm, rng);
+    if (exact->isValid(a)) motions.emplace_back(a, nearby(scene.arm, a, 0.2, rng));
+  }
+  auto run = [&] {
+    std::vector<int> out;
+    for (const auto& m : motions) {
+      const MotionCertificate c = setup.certified->certify(m.first, m.second);
+      out.push_back(c.valid ? c.checks : -c.checks);
+    }
+    return out;
+  };
+  const std::vector<int> single = run();
+  std::vector<int> x, y;
+  std::thread tx([&] { x = run(); });
+  std::thread ty([&] { y = run(); });
+  tx.join();
+  ty.join();
+  REQUIRE(x == single);
+  REQUIRE(y == single);
+}

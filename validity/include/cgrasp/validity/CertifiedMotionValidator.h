@@ -1,0 +1,74 @@
+/// \file CertifiedMotionValidator.h
+/// Motion checking that cannot miss a collision along the linearly interpolated motion
+/// (CONVENTIONS.md §2), however thin the obstacle or fast the sweep.
+///
+/// Argument. Let D = displacementBound(a, b) (MotionBounds.h): every backbone point, followed
+/// at a fixed fraction of its section, moves by at most D along a -> b, and by at most
+/// (t' - t) D between q(t) and q(t'), because the sub-motion's endpoint curvatures and
+/// lengths are dominated by those of a and b. A distance from a section to a fixed object
+/// therefore shrinks by at most the displacement, and a distance between two sections by at
+/// most twice it. At q(t), with margins m_obj (objects), m_tgt (target with squeeze) and
+/// m_self (non-adjacent sections) (lower bounds from the checker), every q(t'') with
+///   (t'' - t) D <= c = min(m_obj, m_tgt + f, m_self / 2)
+/// keeps m_obj >= 0, m_self >= 0 and m_tgt >= -f. The validator steps t += c / D.
+///
+/// Termination. The target is touched by design at a grasp (m_tgt = 0 at the goal), so a
+/// motion towards it would otherwise take ever smaller steps. Between checked states the
+/// tube may press into the target by at most f more than squeeze, f being the forgiveness
+/// §6 allows (no more than the capsules' stated excess, 1 mm by default): near the target
+/// the step stays at least f / D. Elsewhere, a margin below `min_margin` (1 um) ends the
+/// check as invalid, which is conservative; so does exceeding `max_checks`.
+/// Limits are convex (box ranges and convex coupled polygons), so endpoints inside the
+/// limits keep the whole segment inside. The end state is checked with the strict rules.
+#pragma once
+
+#include <ompl/base/MotionValidator.h>
+
+#include <mutex>
+
+#include "cgrasp/state_spaces/ContinuumStateSpace.h"
+#include "cgrasp/validity/CollisionChecker.h"
+
+namespace cgrasp {
+
+struct CertifiedMotionOptions {
+  /// Extra press into the target tolerated between checked states (metres, <= excess).
+  double target_forgiveness = 1e-3;
+  /// A certified step below this margin (metres) fails the motion.
+  double min_margin = 1e-6;
+  /// Most configurations checked for one motion before giving up (invalid).
+  int max_checks = 100000;
+};
+
+/// What one certification did.
+struct MotionCertificate {
+  bool valid = false;
+  double last_valid = 0.0;  ///< largest checked t in [0, 1] whose state is strictly valid
+  int checks = 0;           ///< configurations evaluated (margins or validity)
+};
+
+/// Certified MotionValidator over a ContinuumStateSpace. Thread-safe.
+class CertifiedMotionValidator : public ompl::base::MotionValidator {
+ public:
+  CertifiedMotionValidator(const ompl::base::SpaceInformationPtr& si, CollisionCheckerPtr checker,
+                           CertifiedMotionOptions options = {});
+
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
+                   std::pair<ompl::base::State*, double>& last_valid) const override;
+
+  /// The certification itself on physical configurations (a is assumed valid, as in OMPL).
+  MotionCertificate certify(const Configuration& a, const Configuration& b) const;
+
+  const CertifiedMotionOptions& options() const { return options_; }
+
+ private:
+  void count(bool valid) const;
+
+  const ContinuumStateSpace* space_;
+  CollisionCheckerPtr checker_;
+  CertifiedMotionOptions options_;
+  mutable std::mutex count_mutex_;
+};
+
+}  // namespace cgrasp

@@ -1,0 +1,48 @@
+/// \file ExactPlanarChecker.h
+/// Collision checking of a planar arm on the exact tubes: each section's backbone is a
+/// circular arc and every distance (arc to circle, arc to polygon edge, arc to arc) is
+/// computed in closed form (PlanarGeometry.h). Hand-written planar boxes skip far pairs.
+/// It is the reference the FCL checker is tested against, and the fast path for planar
+/// scenes (no capsule approximation, no GJK).
+#pragma once
+
+#include <vector>
+
+#include "cgrasp/validity/CollisionChecker.h"
+#include "cgrasp/validity/PlanarGeometry.h"
+
+namespace cgrasp {
+
+/// Exact checker for planar arms (all phi = 0). Thread-safe; allocation-free per query.
+class ExactPlanarChecker : public CollisionChecker {
+ public:
+  /// Throws InputError when the scene is invalid or the arm is spatial.
+  explicit ExactPlanarChecker(Scene scene);
+
+  bool collides(const Configuration& q) const override;
+  Margins margins(const Configuration& q) const override;
+  void evaluate(const Configuration& q, Evaluation* out) const override;
+  std::string name() const override { return "exact"; }
+
+  /// Exact distance from a section arc to object k's solid outline (0 when they overlap).
+  double objectDistance(const Arc& arc, int k) const;
+  /// The backbone arcs of q, base first; `arcs` holds q.sections() entries.
+  static void sectionArcs(const Configuration& q, Arc* arcs, Box2* boxes);
+
+ private:
+  struct Object {
+    bool circle = false;
+    Eigen::Vector2d center = Eigen::Vector2d::Zero();
+    double radius = 0.0;
+    std::vector<Eigen::Vector2d> vertices;  // counter-clockwise
+    std::vector<Arc> edges;
+    std::vector<Box2> edge_boxes;
+    Box2 box;
+  };
+  /// Distance when below `cutoff`; otherwise some value >= cutoff.
+  double objectDistance(const Arc& arc, const Box2& arc_box, const Object& o, double cutoff) const;
+
+  std::vector<Object> objects_;
+};
+
+}  // namespace cgrasp

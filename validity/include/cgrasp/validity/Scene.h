@@ -1,0 +1,79 @@
+/// \file Scene.h
+/// The planning scene of CONVENTIONS.md §6: the arm, its start, the objects on the table
+/// (outlines in the x-z plane), the target to grasp, its wrap and squeeze allowance.
+/// A plain data model without collision geometry, shared by goals, planners and checkers.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "cgrasp/kinematics/Arm.h"
+#include "cgrasp/kinematics/Configuration.h"
+
+namespace cgrasp {
+
+/// One object's outline on the table. Coordinates are (x, z) in metres.
+struct SceneObject {
+  enum class Kind { Polygon, Circle, Box };
+
+  std::string id;
+  Kind kind = Kind::Circle;
+  /// Polygon vertices in the order given (either winding; non-convex allowed).
+  std::vector<Eigen::Vector2d> polygon;
+  /// Circle: centre and radius. Box: centre, full size (width along the box's local x,
+  /// depth along its local z) and yaw, the right-handed rotation about +y: the local x axis
+  /// is (cos yaw, -sin yaw) and the local z axis (sin yaw, cos yaw) in (x, z).
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();
+  double yaw = 0.0;
+
+  static SceneObject makePolygon(std::string id, std::vector<Eigen::Vector2d> vertices);
+  static SceneObject makeCircle(std::string id, const Eigen::Vector2d& center, double radius);
+  static SceneObject makeBox(std::string id, const Eigen::Vector2d& center,
+                             const Eigen::Vector2d& size, double yaw);
+
+  /// The outline's vertices, counter-clockwise (positive area x_i z_{i+1} - x_{i+1} z_i):
+  /// a polygon's vertices, a box's four corners; empty for a circle (use center, radius).
+  std::vector<Eigen::Vector2d> outline() const;
+  /// Smallest axis-aligned box around the outline: (min x, min z), (max x, max z).
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> bounds() const;
+};
+
+/// A scene (CONVENTIONS.md §6).
+struct Scene {
+  Arm arm;
+  Configuration start;
+  double wrap = 1.0;
+  double squeeze = 0.0;
+  std::string target;
+  std::vector<SceneObject> objects;
+  /// Names the scene in messages (the file path, or a description for generated scenes).
+  std::string source = "scene";
+
+  explicit Scene(Arm a) : arm(std::move(a)), start(arm.midConfiguration()) {}
+
+  /// Index of the object with this id, or -1.
+  int objectIndex(const std::string& id) const;
+  int targetIndex() const { return objectIndex(target); }
+  /// The target object; throws InputError when the target id names no object.
+  const SceneObject& targetObject() const;
+};
+
+/// Reads a scene file; `arm` paths are relative to the file's folder. Throws InputError
+/// with a one-line "<file>: <key>: <problem>" message.
+Scene loadScene(const std::string& path);
+
+/// Parses scene YAML. `source` names the text in messages; `base_dir` resolves arm paths.
+Scene parseScene(const std::string& yaml_text, const std::string& source,
+                 const std::string& base_dir);
+
+/// Checks everything the contract requires of a scene, whether parsed or built in code:
+/// ids unique and non-empty, target present, polygons of >= 3 vertices that are simple and
+/// of non-zero area, finite numbers, positive radii and sizes, wrap in (0, 2], squeeze in
+/// [0, smallest tube radius), start with one value per section inside the arm's limits.
+/// Throws InputError "<scene.source>: <key>: <problem>".
+void validateScene(const Scene& scene);
+
+}  // namespace cgrasp
