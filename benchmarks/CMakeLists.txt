@@ -1,10 +1,17 @@
-find_package(benchmark REQUIRED)
-# Every bench_*.cpp is one Google Benchmark program; results go to docs/BENCHMARKS.md.
-file(GLOB CGRASP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-foreach(source ${CGRASP_BENCH_SOURCES})
-  get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE cgrasp::cgrasp benchmark::benchmark)
-  target_compile_options(${name} PRIVATE ${CGRASP_WARNING_FLAGS})
-  target_compile_definitions(${name} PRIVATE CGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-endforeach()
+# The benchmark harness (a library the CLI's `bench` uses) and the Google Benchmark
+# programs: every bench_*.cpp is one program; results go to docs/BENCHMARKS.md.
+cgrasp_add_module(benchmarks
+  SOURCES src/GraspBenchmark.cpp
+  PUBLIC_DEPS cgrasp::planners ompl::ompl)
+
+if(CGRASP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB CGRASP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+  foreach(source ${CGRASP_BENCH_SOURCES})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE cgrasp::cgrasp benchmark::benchmark)
+    target_compile_options(${name} PRIVATE ${CGRASP_WARNING_FLAGS})
+    target_compile_definitions(${name} PRIVATE CGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()

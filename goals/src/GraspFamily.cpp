@@ -69,28 +69,25 @@ std::vector<GraspConfiguration> GraspFamily::enumerate(int k, std::uint64_t seed
     if (sample(rng, &g, 16)) candidates.push_back(g);
   }
   const int n = candidates.front().q.sections();
-  Eigen::VectorXd lo = Eigen::VectorXd::Constant(2 * n, std::numeric_limits<double>::infinity());
-  Eigen::VectorXd hi = -lo;
-  auto vec = [n](const GraspConfiguration& c) {
-    Eigen::VectorXd v(2 * n);
-    v << c.q.kappa, c.q.length;
-    return v;
-  };
-  for (const auto& c : candidates) {
-    lo = lo.cwiseMin(vec(c));
-    hi = hi.cwiseMax(vec(c));
+  // Scaled (kappa, length) of every candidate, once: the selection loop is O(k m).
+  Eigen::MatrixXd points(2 * n, static_cast<Eigen::Index>(candidates.size()));
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    points.col(static_cast<Eigen::Index>(i)) << candidates[i].q.kappa, candidates[i].q.length;
   }
-  const Eigen::VectorXd inv =
-      (hi - lo).unaryExpr([](double w) { return w > 1e-12 ? 1.0 / w : 0.0; });
+  const Eigen::VectorXd lo = points.rowwise().minCoeff();
+  const Eigen::VectorXd span = points.rowwise().maxCoeff() - lo;
+  const Eigen::VectorXd inv = span.unaryExpr([](double w) { return w > 1e-12 ? 1.0 / w : 0.0; });
+  points = inv.asDiagonal() * (points.colwise() - lo);
   std::vector<double> nearest(candidates.size(), std::numeric_limits<double>::infinity());
   size_t next = 0;
   for (int picked = 0; picked < k; ++picked) {
     chosen.push_back(candidates[next]);
-    const Eigen::VectorXd p = vec(candidates[next]).cwiseProduct(inv);
+    const Eigen::VectorXd p = points.col(static_cast<Eigen::Index>(next));
     size_t best = 0;
     double best_d = -1.0;
     for (size_t i = 0; i < candidates.size(); ++i) {
-      nearest[i] = std::min(nearest[i], (vec(candidates[i]).cwiseProduct(inv) - p).squaredNorm());
+      nearest[i] =
+          std::min(nearest[i], (points.col(static_cast<Eigen::Index>(i)) - p).squaredNorm());
       if (nearest[i] > best_d) {
         best_d = nearest[i];
         best = i;

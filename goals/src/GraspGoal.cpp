@@ -31,11 +31,18 @@ GraspGoal::GraspGoal(const ob::SpaceInformationPtr& si, const std::vector<GraspS
     for (size_t i = 0; i < f; ++i) {
       const size_t share = std::max<size_t>(1, quota / f + (i < quota % f ? 1 : 0));
       const std::uint64_t seed = options.seed * 1000003u + e * 101u + i;
-      const size_t offered = options.admit ? share * std::max(1U, options.oversample) : share;
       size_t kept = 0;
-      for (const auto& g : report.families[i]->enumerate(static_cast<int>(offered), seed)) {
-        if (kept == share) break;
+      for (const auto& g : report.families[i]->enumerate(static_cast<int>(share), seed)) {
         if (options.admit && !options.admit(g)) continue;
+        entries_.push_back({g, feasible[e].first});
+        ++kept;
+      }
+      // Where the filter rejected some of the spread, uniform samples of the family top
+      // the share up (at most `oversample` draws per missing configuration).
+      std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
+      GraspConfiguration g;
+      for (size_t draw = 0; kept < share && draw < (share - kept) * options.oversample; ++draw) {
+        if (!report.families[i]->sample(rng, &g) || !options.admit(g)) continue;
         entries_.push_back({g, feasible[e].first});
         ++kept;
       }

@@ -42,6 +42,7 @@
 #include <sstream>
 
 #include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/planners/GraspConnect.h"
 #include "cgrasp/planners/RAMP.h"
 
 namespace cgrasp {
@@ -106,6 +107,7 @@ PlannerRegistry::PlannerRegistry() {
   add("BiRLRT", stock<og::BiRLRT>());
   // cgrasp's planners.
   add("RAMP", stock<RAMP>());
+  add("GraspConnect", stock<GraspConnect>());
 }
 
 PlannerRegistry& PlannerRegistry::instance() {

@@ -2,6 +2,8 @@
 
 #include <ompl/base/SpaceInformation.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "cgrasp/kinematics/MotionBounds.h"
@@ -53,7 +55,16 @@ MotionCertificate CertifiedMotionValidator::certify(const Configuration& a,
     }
     const double c = std::min({m.objects, m.target + f, 0.5 * m.self});
     if (!(c >= options_.min_margin)) return cert;
-    t += c / total;
+    // The rest of the motion, q(t) -> b, is itself a linear interpolation whose bound is
+    // at most (1 - t) times the whole one (its endpoint values are dominated), and it
+    // scales linearly in its own parameter: the step may use it instead of `total`.
+    const double rest = displacementBound(q, b);
+    if (!(rest > 0.0) || c >= rest) {
+      cert.valid = true;
+      cert.last_valid = 1.0;
+      return cert;
+    }
+    t += (1.0 - t) * c / rest;
     if (t >= 1.0) {
       cert.valid = true;
       cert.last_valid = 1.0;
@@ -73,8 +84,25 @@ void CertifiedMotionValidator::count(bool valid) const {
   }
 }
 
+bool CertifiedMotionValidator::rejectQuickly(const Configuration& a, const Configuration& b) const {
+  // Evenly spaced states a few centimetres of backbone motion apart: any invalid one
+  // proves the motion invalid for the price of a validity check, where certification
+  // would step through margins up to the contact.
+  const double total = displacementBound(a, b);
+  const int samples = std::min(16, static_cast<int>(std::ceil(total / 0.02)));
+  for (int k = 1; k < samples; ++k) {
+    if (!checker_->isValid(interpolate(a, b, static_cast<double>(k) / samples))) return true;
+  }
+  return false;
+}
+
 bool CertifiedMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
-  const MotionCertificate cert = certify(space_->configuration(s1), space_->configuration(s2));
+  const Configuration a = space_->configuration(s1), b = space_->configuration(s2);
+  if (!checker_->isValid(b) || rejectQuickly(a, b)) {
+    count(false);
+    return false;
+  }
+  const MotionCertificate cert = certify(a, b);
   count(cert.valid);
   return cert.valid;
 }

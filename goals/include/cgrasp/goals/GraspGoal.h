@@ -36,8 +36,8 @@ class GraspGoal : public ompl::base::GoalSampleableRegion {
     /// Keeps only the configurations this accepts (e.g. those a scene leaves free of
     /// collision); empty keeps all.
     std::function<bool(const GraspConfiguration&)> admit;
-    /// With `admit`, each family offers `oversample` times its share, spread as usual, and
-    /// the first admitted ones up to the share are stored.
+    /// With `admit`: a family whose spread-out configurations are partly rejected is
+    /// topped up with uniform samples, at most `oversample` draws per missing one.
     unsigned int oversample = 8;
   };
 

@@ -20,6 +20,9 @@
 /// check as invalid, which is conservative; so does exceeding `max_checks`.
 /// Limits are convex (box ranges and convex coupled polygons), so endpoints inside the
 /// limits keep the whole segment inside. The end state is checked with the strict rules.
+/// Each step uses the bound of the remaining motion q(t) -> b, which is at most (1 - t)
+/// times the whole one. The two-argument checkMotion first tests a few evenly spaced
+/// states for validity: one invalid state rejects the motion without certification.
 #pragma once
 
 #include <ompl/base/MotionValidator.h>
@@ -64,6 +67,8 @@ class CertifiedMotionValidator : public ompl::base::MotionValidator {
 
  private:
   void count(bool valid) const;
+  /// True when a coarse sample of the motion already holds an invalid state.
+  bool rejectQuickly(const Configuration& a, const Configuration& b) const;
 
   const ContinuumStateSpace* space_;
   CollisionCheckerPtr checker_;

@@ -1,0 +1,160 @@
+// cgrasp plan: a collision-free path from the scene's start to a grasping configuration
+// of its target (CONVENTIONS.md §5-§6), with the paper's Table II timing breakdown.
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <iostream>
+
+#include "ArmDrawing.h"
+#include "CliSupport.h"
+#include "SceneDrawing.h"
+#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/kinematics/PlanarKinematics.h"
+#include "cgrasp/planners/GraspPlanning.h"
+
+namespace cgrasp::cli {
+
+namespace {
+struct PlanOptions {
+  std::string scene;
+  std::string planner = "GraspConnect";
+  double time = 1.0;
+  long long seed = -1;
+  std::vector<std::string> params;
+  std::string checker = "exact";
+  std::string svg;
+  bool no_simplify = false;
+  bool json = false;
+};
+
+nlohmann::json configurationJson(const Configuration& q) {
+  nlohmann::json kappa = nlohmann::json::array(), length = nlohmann::json::array();
+  for (int i = 0; i < q.sections(); ++i) {
+    kappa.push_back(q.kappa[i]);
+    length.push_back(q.length[i]);
+  }
+  return {{"kappa", kappa}, {"length", length}};
+}
+
+void drawPlan(const std::string& file, const GraspProblem& problem, const PlanResult& result) {
+  const Scene& scene = problem.scene();
+  SvgCanvas canvas(2, 1, 460.0);
+  std::vector<Eigen::Vector2d> backbone;
+  for (size_t i = 0; i + 1 < result.path.size(); ++i) {
+    for (int k = 0; k <= 10; ++k) {
+      for (const auto& p :
+           planarBackbone(interpolate(result.path[i], result.path[i + 1], k / 10.0), 4)) {
+        backbone.push_back(p.point);
+      }
+    }
+  }
+  const auto [centre, half] = sceneWindow(scene, backbone);
+  canvas.beginPanel(0, centre, half,
+                    "path: " + std::to_string(result.path.size()) + " waypoints, case " +
+                        std::to_string(result.grasp_case) + " (" + result.planner + ")");
+  drawSceneObjects(canvas, scene);
+  for (const auto& c : result.circles) drawObjectCircle(canvas, c);
+  // Snapshots along the interpolated path, faint to full as in the paper's Figs. 12, 14.
+  const int snapshots = 8;
+  for (int k = 0; k <= snapshots; ++k) {
+    const double u = static_cast<double>(k) / snapshots * (result.path.size() - 1);
+    const size_t i = std::min(static_cast<size_t>(u), result.path.size() - 2);
+    const Configuration q = interpolate(result.path[i], result.path[i + 1], u - i);
+    drawArm(canvas, scene.arm, q, k == snapshots ? 1.0 : 0.15 + 0.5 * k / snapshots);
+  }
+  const ObjectCircle& c = result.circles.front();
+  canvas.beginPanel(1, c.center, std::max(0.2, 2.2 * c.radius), "grasping configuration");
+  drawSceneObjects(canvas, scene);
+  for (const auto& circle : result.circles) drawObjectCircle(canvas, circle);
+  drawArm(canvas, scene.arm, result.path.back());
+  canvas.save(file);
+}
+
+int runPlan(const PlanOptions& o) {
+  if (o.seed >= 0) ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o.seed));
+  if (!(o.time > 0.0) || !std::isfinite(o.time)) {
+    throw InputError("--time: expected a positive number of seconds, got " +
+                     std::to_string(o.time));
+  }
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  Scene scene = loadScene(o.scene);
+  const auto t0 = std::chrono::steady_clock::now();
+  GraspProblemOptions options;
+  if (o.checker == "fcl")
+    options.checker = CheckerKind::Fcl;
+  else if (o.checker != "exact")
+    throw InputError("--checker: expected exact or fcl, got '" + o.checker + "'");
+  GraspProblem problem(std::move(scene), options);
+  PlanRequest request;
+  request.planner = o.planner;
+  request.parameters = parsePlannerParameters(o.params);
+  request.time = o.time;
+  request.simplify = !o.no_simplify;
+  const PlanResult result = planGrasp(problem, request);
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json out;
+  out["status"] = toString(result.status);
+  out["planner"] = result.planner;
+  out["planning_time"] = total;
+  const GraspTimings& g = problem.timings();
+  out["timings"] = {{"object_circles", g.object_circles},
+                    {"grasping_configurations", g.grasping_configurations},
+                    {"problem_setup", g.problem_setup},
+                    {"planning", result.timings.planning},
+                    {"simplification", result.timings.simplification},
+                    {"verification", result.timings.verification}};
+  nlohmann::json free_cases = problem.freeCases();
+  out["free_grasp_cases"] = free_cases;
+  if (result.status == PlanStatus::Exact) {
+    nlohmann::json circles = nlohmann::json::array();
+    for (const auto& c : result.circles) {
+      circles.push_back({{"center", toJson(c.center)}, {"radius", c.radius}});
+    }
+    nlohmann::json grasp = configurationJson(result.path.back());
+    grasp["case"] = result.grasp_case;
+    grasp["circles"] = circles;
+    out["grasp"] = grasp;
+    nlohmann::json path = nlohmann::json::array();
+    for (const auto& q : result.path) path.push_back(configurationJson(q));
+    out["path"] = path;
+    out["path_length"] = result.length;
+    if (!o.svg.empty()) drawPlan(o.svg, problem, result);
+  } else {
+    out["reason"] = result.reason;
+  }
+  if (o.json) {
+    printJson(out);
+  } else if (result.status == PlanStatus::Exact) {
+    std::cout << "exact path with " << result.path.size() << " waypoints to a case-"
+              << result.grasp_case << " grasp of '" << problem.scene().target << "' in "
+              << total * 1e3 << " ms (" << result.planner << ")\n";
+    if (!o.svg.empty()) std::cout << "wrote " << o.svg << '\n';
+  } else {
+    std::cout << toString(result.status) << ": " << result.reason << '\n';
+  }
+  return result.status == PlanStatus::Exact ? kSolved : kNoSolution;
+}
+
+void addPlanCommand(CLI::App& app, int* result) {
+  auto o = std::make_shared<PlanOptions>();
+  CLI::App* plan =
+      app.add_subcommand("plan", "Plan a collision-free path to a grasp of the target");
+  plan->add_option("--scene", o->scene, "Scene file (CONVENTIONS.md §6)")->required();
+  plan->add_option("--planner", o->planner, "Planner name (see cgrasp planners)")
+      ->capture_default_str();
+  plan->add_option("--time", o->time, "Planning time limit, seconds")->capture_default_str();
+  plan->add_option("--seed", o->seed, "Random seed (OMPL's global seed)");
+  plan->add_option("--param", o->params, "Planner parameter name=value (repeatable)");
+  plan->add_option("--checker", o->checker, "Collision checker: exact or fcl")
+      ->capture_default_str();
+  plan->add_option("--svg", o->svg, "Draw the scene, grasp circles and path snapshots");
+  plan->add_flag("--no-simplify", o->no_simplify, "Keep the planner's raw path");
+  plan->add_flag("--json", o->json, "Print JSON");
+  bind(plan, result, [o]() { return runPlan(*o); });
+}
+const CommandRegistration registration(20, addPlanCommand);
+}  // namespace
+
+}  // namespace cgrasp::cli

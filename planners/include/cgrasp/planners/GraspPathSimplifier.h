@@ -1,0 +1,36 @@
+/// \file GraspPathSimplifier.h
+/// Shortens a path to a grasp without leaving what makes it a solution: every new motion
+/// is checked by the space information's (certified) motion validator, the start stays
+/// exactly the start, and the path still ends exactly on a stored grasping configuration.
+///
+/// Steps: (1) greedy vertex reduction, connecting each waypoint to the farthest later
+/// one it reaches; (2) retargeting, replacing the tail by a straight motion to another
+/// goal configuration when that is shorter (the goal is a set, the planner only found one
+/// of its members); (3) OMPL's random shortcutting (PathSimplifier::shortcutPath) with a
+/// bounded number of attempts; then (1) again.
+#pragma once
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/geometric/PathGeometric.h>
+
+namespace cgrasp {
+
+struct SimplifyOptions {
+  unsigned int shortcut_attempts = 100;  ///< OMPL shortcutPath's maxSteps
+  unsigned int retarget_goals = 32;      ///< nearest goal configurations tried per waypoint
+};
+
+/// What simplification did (lengths in the state space's metric).
+struct SimplifyReport {
+  double length_before = 0.0;
+  double length_after = 0.0;
+  bool retargeted = false;
+};
+
+/// Simplifies `path` in place; `goal` supplies the configurations a retargeted path may
+/// end on (null: no retargeting).
+SimplifyReport simplifyGraspPath(ompl::geometric::PathGeometric& path,
+                                 const ompl::base::GoalSampleableRegion* goal,
+                                 const SimplifyOptions& options = {});
+
+}  // namespace cgrasp

@@ -1,0 +1,64 @@
+/// \file GraspPlanning.h
+/// The whole planning step in one call: plan on a GraspProblem with a planner chosen by
+/// name, simplify the path while keeping it certified, verify it, and report it with the
+/// grasp it reaches and the time each step took (the paper's Table II).
+///
+/// \code
+///   cgrasp::GraspProblem problem(cgrasp::loadScene("data/scenes/demo.yaml"));
+///   cgrasp::PlanResult result = cgrasp::planGrasp(problem, {});
+///   if (result.status == cgrasp::PlanStatus::Exact) use(result.path);
+/// \endcode
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cgrasp/planners/GraspPathSimplifier.h"
+#include "cgrasp/planners/GraspProblem.h"
+#include "cgrasp/planners/PlannerRegistry.h"
+
+namespace cgrasp {
+
+enum class PlanStatus {
+  Exact,       ///< a verified path to a grasping configuration
+  Infeasible,  ///< no free grasping configuration, or the start is invalid
+  Failed,      ///< the planner found no exact path in time
+};
+const char* toString(PlanStatus status);
+
+struct PlanRequest {
+  std::string planner = "GraspConnect";
+  PlannerParameters parameters;
+  double time = 1.0;  ///< planning time limit, seconds
+  bool simplify = true;
+  SimplifyOptions simplification;
+};
+
+struct PlanTimings {
+  double planning = 0.0;  ///< planner's solve, incl. its set-up
+  double simplification = 0.0;
+  double verification = 0.0;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::Failed;
+  std::string planner;
+  std::string reason;  ///< why not Exact
+  std::vector<Configuration> path;
+  int grasp_case = 0;
+  /// The object circles of the grasp reached (one, or cir1 and cir2).
+  std::vector<ObjectCircle> circles;
+  double length = 0.0;  ///< path length in the state space's metric
+  PlanTimings timings;
+};
+
+/// Plans, simplifies and verifies (every segment re-certified by the motion validator,
+/// the last waypoint exactly a stored grasping configuration). Throws InputError for an
+/// unknown planner or parameter.
+PlanResult planGrasp(GraspProblem& problem, const PlanRequest& request);
+
+/// True when every segment of `path` is certified valid by the problem's motion
+/// validator and the path ends on one of its goal configurations.
+bool verifyGraspPath(const GraspProblem& problem, const std::vector<Configuration>& path);
+
+}  // namespace cgrasp

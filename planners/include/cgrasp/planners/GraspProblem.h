@@ -1,0 +1,108 @@
+/// \file GraspProblem.h
+/// A scene turned into an OMPL planning problem, as the paper's pipeline does it
+/// (Secs. II-V): the target's object circles, grown to the arm's surface; every
+/// grasping configuration on them; those that the scene leaves free as the goal; the
+/// continuum state space, a collision checker and the certified motion validator.
+///
+/// Everything it builds is plain OMPL: take the SimpleSetup and use any planner, or take
+/// the state space, validity checker, motion validator or goal into your own set-up.
+#pragma once
+
+#include <ompl/geometric/SimpleSetup.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cgrasp/goals/GraspCases.h"
+#include "cgrasp/goals/GraspGoal.h"
+#include "cgrasp/goals/TangentPairs.h"
+#include "cgrasp/state_spaces/ContinuumStateSpace.h"
+#include "cgrasp/validity/CertifiedMotionValidator.h"
+#include "cgrasp/validity/CollisionChecker.h"
+#include "cgrasp/validity/CountingChecker.h"
+#include "cgrasp/validity/Scene.h"
+
+namespace cgrasp {
+
+/// Which collision checker validates states.
+enum class CheckerKind {
+  Exact,  ///< the exact planar checker (planar arms; the fast path)
+  Fcl,    ///< FCL capsule chains
+};
+
+struct GraspProblemOptions {
+  CheckerKind checker = CheckerKind::Exact;
+  double capsule_excess = 1e-3;  ///< FCL capsules' largest excess over the tube, m
+  GraspOptions grasp;            ///< wrap is taken from the scene
+  GraspGoal::Options goal;       ///< how many goal configurations, seed, threshold
+  /// Uniform draws per rejected goal configuration when topping up a family whose
+  /// spread-out configurations collide (GraspGoal::Options::oversample).
+  unsigned int candidates_per_family = 16;
+  /// Count every collision query (see counter()); benchmarks report it.
+  bool count_checks = false;
+};
+
+/// Wall-clock seconds of each step, as the paper's Table II reports them.
+struct GraspTimings {
+  double object_circles = 0.0;
+  double grasping_configurations = 0.0;
+  double problem_setup = 0.0;
+};
+
+/// The grasp circles of a target (CONVENTIONS.md §6): its minimum enclosing circle and
+/// the appendix's tangent pairs, every circle grown by `offset` (tube radius of section 3
+/// less squeeze; one offset keeps a tangent pair tangent).
+struct GraspCircles {
+  ObjectCircle enclosing;
+  std::vector<TangentPair> pairs;
+};
+GraspCircles graspCircles(const SceneObject& target, double offset);
+
+class GraspProblem {
+ public:
+  /// Builds everything; throws InputError for an invalid scene. An infeasible scene is
+  /// not an error: check feasible() and reason().
+  explicit GraspProblem(Scene scene, const GraspProblemOptions& options = {});
+
+  const Scene& scene() const { return scene_; }
+  const GraspCircles& circles() const { return circles_; }
+  /// Solved grasp sets: cases 1-6 on the enclosing circle, then 7-10 per tangent pair.
+  const std::vector<GraspSet>& graspSets() const { return sets_; }
+  /// Cases with at least one grasping configuration that the scene leaves free.
+  std::vector<int> freeCases() const;
+  /// Grasping configurations found feasible by the analysis (before collision checking).
+  size_t analyticCount() const { return analytic_count_; }
+
+  /// True when some grasping configuration is free in the scene and the start is valid.
+  bool feasible() const { return goal_ != nullptr && start_valid_; }
+  /// Why not, when infeasible.
+  const std::string& reason() const { return reason_; }
+
+  const ContinuumStateSpacePtr& space() const { return space_; }
+  const CollisionCheckerPtr& checker() const { return checker_; }
+  /// The query counter when GraspProblemOptions::count_checks, else null.
+  const CountingChecker* counter() const { return counter_.get(); }
+  /// The goal (null when infeasible).
+  const std::shared_ptr<GraspGoal>& goal() const { return goal_; }
+  /// A SimpleSetup with space, validity checker, certified motion validator, start and
+  /// goal set; the planner is the caller's choice.
+  const ompl::geometric::SimpleSetupPtr& simpleSetup() const { return setup_; }
+  const GraspTimings& timings() const { return timings_; }
+
+ private:
+  Scene scene_;
+  GraspCircles circles_;
+  std::vector<GraspSet> sets_;
+  size_t analytic_count_ = 0;
+  ContinuumStateSpacePtr space_;
+  CollisionCheckerPtr checker_;
+  std::shared_ptr<CountingChecker> counter_;
+  std::shared_ptr<GraspGoal> goal_;
+  ompl::geometric::SimpleSetupPtr setup_;
+  bool start_valid_ = false;
+  std::string reason_;
+  GraspTimings timings_;
+};
+
+}  // namespace cgrasp

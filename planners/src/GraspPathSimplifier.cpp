@@ -1,0 +1,88 @@
+#include "cgrasp/planners/GraspPathSimplifier.h"
+
+#include <ompl/geometric/PathSimplifier.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace cgrasp {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+// Connects each waypoint to the farthest later waypoint it reaches by a valid motion.
+void reduceGreedily(og::PathGeometric& path) {
+  const ob::SpaceInformationPtr& si = path.getSpaceInformation();
+  std::vector<ob::State*>& states = path.getStates();
+  for (size_t i = 0; i + 2 < states.size(); ++i) {
+    for (size_t j = states.size() - 1; j > i + 1; --j) {
+      if (si->checkMotion(states[i], states[j])) {
+        for (size_t k = i + 1; k < j; ++k) si->freeState(states[k]);
+        states.erase(states.begin() + static_cast<long>(i) + 1,
+                     states.begin() + static_cast<long>(j));
+        break;
+      }
+    }
+  }
+}
+
+// Replaces the tail after some waypoint by the straight motion to a goal configuration
+// when that is shorter than the rest of the path.
+bool retarget(og::PathGeometric& path, const ob::GoalSampleableRegion& goal, unsigned int tries) {
+  const ob::SpaceInformationPtr& si = path.getSpaceInformation();
+  std::vector<ob::State*>& states = path.getStates();
+  const unsigned int n = std::min(goal.maxSampleCount(), 1024U);
+  std::vector<ob::State*> goals;
+  for (unsigned int k = 0; k < n; ++k) {
+    ob::State* g = si->allocState();
+    goal.sampleGoal(g);
+    goals.push_back(g);
+  }
+  // Suffix lengths: remaining[i] is the length from waypoint i to the end.
+  std::vector<double> remaining(states.size(), 0.0);
+  for (size_t i = states.size() - 1; i-- > 0;) {
+    remaining[i] = remaining[i + 1] + si->distance(states[i], states[i + 1]);
+  }
+  bool changed = false;
+  for (size_t i = 0; i + 1 < states.size() && !changed; ++i) {
+    std::vector<std::pair<double, ob::State*>> order;
+    for (ob::State* g : goals) order.emplace_back(si->distance(states[i], g), g);
+    std::sort(order.begin(), order.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (size_t k = 0; k < order.size() && k < tries; ++k) {
+      if (order[k].first >= remaining[i] * (1.0 - 1e-9)) break;  // no shorter
+      if (si->isValid(order[k].second) && si->checkMotion(states[i], order[k].second)) {
+        for (size_t j = i + 1; j < states.size(); ++j) si->freeState(states[j]);
+        states.resize(i + 1);
+        states.push_back(si->cloneState(order[k].second));
+        changed = true;
+        break;
+      }
+    }
+  }
+  for (ob::State* g : goals) si->freeState(g);
+  return changed;
+}
+}  // namespace
+
+SimplifyReport simplifyGraspPath(og::PathGeometric& path, const ob::GoalSampleableRegion* goal,
+                                 const SimplifyOptions& options) {
+  SimplifyReport report;
+  report.length_before = path.length();
+  if (path.getStateCount() < 2) {
+    report.length_after = report.length_before;
+    return report;
+  }
+  reduceGreedily(path);
+  if (goal != nullptr) report.retargeted = retarget(path, *goal, options.retarget_goals);
+  if (path.getStateCount() > 2 && options.shortcut_attempts > 0) {
+    og::PathSimplifier simplifier(path.getSpaceInformation());
+    simplifier.shortcutPath(path, options.shortcut_attempts);
+    reduceGreedily(path);
+  }
+  report.length_after = path.length();
+  return report;
+}
+
+}  // namespace cgrasp

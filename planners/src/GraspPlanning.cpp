@@ -1,0 +1,101 @@
+#include "cgrasp/planners/GraspPlanning.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <chrono>
+
+namespace cgrasp {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::Exact:
+      return "exact";
+    case PlanStatus::Infeasible:
+      return "infeasible";
+    case PlanStatus::Failed:
+      break;
+  }
+  return "failed";
+}
+
+bool verifyGraspPath(const GraspProblem& problem, const std::vector<Configuration>& path) {
+  if (path.empty() || !problem.goal()) return false;
+  const ob::SpaceInformationPtr& si = problem.simpleSetup()->getSpaceInformation();
+  const ContinuumStateSpace& space = *problem.space();
+  ob::State* a = si->allocState();
+  ob::State* b = si->allocState();
+  space.setConfiguration(a, path.front());
+  bool ok = si->isValid(a) && problem.checker()->isValid(path.front());
+  for (size_t i = 1; ok && i < path.size(); ++i) {
+    space.setConfiguration(b, path[i]);
+    ok = si->checkMotion(a, b);
+    std::swap(a, b);
+  }
+  if (ok) ok = problem.goal()->isSatisfied(a);
+  si->freeState(a);
+  si->freeState(b);
+  return ok;
+}
+
+PlanResult planGrasp(GraspProblem& problem, const PlanRequest& request) {
+  PlanResult result;
+  result.planner = request.planner;
+  if (!problem.feasible()) {
+    result.status = PlanStatus::Infeasible;
+    result.reason = problem.reason();
+    return result;
+  }
+  const og::SimpleSetupPtr& ss = problem.simpleSetup();
+  ss->clear();
+  ss->setPlanner(PlannerRegistry::instance().allocate(request.planner, ss->getSpaceInformation(),
+                                                      request.parameters));
+  // The inline timed condition avoids the helper thread SimpleSetup::solve(double) starts.
+  auto t0 = std::chrono::steady_clock::now();
+  const ob::PlannerStatus status = ss->solve(ob::timedPlannerTerminationCondition(request.time));
+  result.timings.planning = secondsSince(t0);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss->haveExactSolutionPath()) {
+    result.status = PlanStatus::Failed;
+    result.reason = std::string("the planner returned '") + status.asString() + "' within " +
+                    std::to_string(request.time) + " s";
+    return result;
+  }
+  og::PathGeometric path = ss->getSolutionPath();
+  t0 = std::chrono::steady_clock::now();
+  if (request.simplify) simplifyGraspPath(path, problem.goal().get(), request.simplification);
+  result.timings.simplification = secondsSince(t0);
+
+  for (size_t i = 0; i < path.getStateCount(); ++i) {
+    result.path.push_back(problem.space()->configuration(path.getState(i)));
+  }
+  t0 = std::chrono::steady_clock::now();
+  const bool verified = verifyGraspPath(problem, result.path);
+  result.timings.verification = secondsSince(t0);
+  if (!verified) {
+    result.status = PlanStatus::Failed;
+    result.reason = "the path failed verification";
+    return result;
+  }
+  // Snap the end onto the stored grasping configuration (it is within the 1e-9 goal
+  // threshold; reporting the analytic values keeps the grasp exact).
+  const ob::State* last = path.getState(path.getStateCount() - 1);
+  const size_t goal_index = problem.goal()->nearestGoal(last);
+  const auto& entry = problem.goal()->entries()[goal_index];
+  result.path.back() = entry.grasp.q;
+  result.grasp_case = entry.grasp.grasp_case;
+  result.circles = problem.graspSets()[static_cast<size_t>(entry.set_index)].circles;
+  result.length = path.length();
+  result.status = PlanStatus::Exact;
+  return result;
+}
+
+}  // namespace cgrasp
