@@ -1,0 +1,114 @@
+#include <catch2/catch.hpp>
+
+#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/perception/Camera.h"
+
+using namespace cgrasp;
+using namespace cgrasp::perception;
+
+namespace {
+const std::string kCamera = std::string(CGRASP_SOURCE_DIR) + "/data/cameras/kinect_overhead.yaml";
+
+const std::string kValid = R"(width: 640
+height: 480
+intrinsics: {fx: 525.0, fy: 525.0, cx: 319.5, cy: 239.5}
+extrinsics:
+  translation: [0.0, 1.2, 0.7]
+  rotation: [[1, 0, 0], [0, 0, -1], [0, 1, 0]]
+)";
+
+std::string errorOf(const std::string& text) {
+  try {
+    parseCamera(text, "cam.yaml");
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    CHECK(m.find('\n') == std::string::npos);
+    return m;
+  }
+  return "";
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const size_t at = s.find(from);
+  REQUIRE(at != std::string::npos);
+  return s.replace(at, from.size(), to);
+}
+}  // namespace
+
+TEST_CASE("The shipped Kinect camera looks straight down at the workspace") {
+  const CameraModel c = loadCamera(kCamera);
+  CHECK(c.width == 640);
+  CHECK(c.height == 480);
+  CHECK(c.intrinsics.fx == 525.0);
+  CHECK(c.depth_scale == 0.001);
+  CHECK(c.min_depth == 0.5);
+  // The image centre sees the table point right under the camera, 1.2 m away.
+  const Eigen::Vector3d centre = c.backProject(319.5, 239.5, 1.2);
+  CHECK(centre.x() == Approx(0.0).margin(1e-12));
+  CHECK(centre.y() == Approx(0.0).margin(1e-12));
+  CHECK(centre.z() == Approx(0.7));
+  // Columns along +x, rows along +z; the corners bound the documented coverage.
+  const Eigen::Vector3d first = c.backProject(0, 0, 1.2), last = c.backProject(639, 479, 1.2);
+  CHECK(first.x() == Approx(-0.73).margin(0.005));
+  CHECK(first.z() == Approx(0.152).margin(0.005));
+  CHECK(last.x() == Approx(0.73).margin(0.005));
+  CHECK(last.z() == Approx(1.248).margin(0.005));
+}
+
+TEST_CASE("project inverts backProject") {
+  CameraModel c = loadCamera(kCamera);
+  c.rotation = lookAtRotation({0.3, 1.0, -0.2}, {0.0, 0.0, 0.7}, {0.0, 0.0, -1.0});
+  c.translation = {0.3, 1.0, -0.2};
+  for (const auto& [u, v, d] : {std::tuple{10.0, 20.0, 1.0}, std::tuple{600.5, 470.0, 2.5}}) {
+    double pu = 0, pv = 0, pd = 0;
+    REQUIRE(c.project(c.backProject(u, v, d), &pu, &pv, &pd));
+    CHECK(pu == Approx(u));
+    CHECK(pv == Approx(v));
+    CHECK(pd == Approx(d));
+  }
+  double pu = 0, pv = 0, pd = 0;
+  CHECK_FALSE(c.project(c.translation - c.rotation.col(2), &pu, &pv, &pd));  // behind
+}
+
+TEST_CASE("look_at gives the same pose as the explicit rotation") {
+  const CameraModel a = parseCamera(kValid, "a");
+  const CameraModel b = parseCamera(replaced(kValid, "rotation: [[1, 0, 0], [0, 0, -1], [0, 1, 0]]",
+                                             "look_at: {target: [0.0, 0.0, 0.7], up: [0, 0, -1]}"),
+                                    "b");
+  CHECK((a.rotation - b.rotation).cwiseAbs().maxCoeff() < 1e-12);
+  // Defaults of the optional keys.
+  CHECK(a.depth_scale == 0.001);
+  CHECK(a.min_depth == 0.0);
+  CHECK(std::isinf(a.max_depth));
+}
+
+TEST_CASE("Bad camera files are InputErrors naming the file and key") {
+  CHECK_THAT(errorOf(kValid + "distortion: [0, 0]\n"),
+             Catch::Contains("cam.yaml") && Catch::Contains("distortion: unknown key"));
+  CHECK_THAT(errorOf(replaced(kValid, "cy: 239.5", "cy: 239.5, skew: 0")),
+             Catch::Contains("intrinsics.skew: unknown key"));
+  CHECK_THAT(errorOf(replaced(kValid, "fx: 525.0", "fx: -1")), Catch::Contains("intrinsics.fx"));
+  CHECK_THAT(errorOf(replaced(kValid, "fy: 525.0", "fy: abc")),
+             Catch::Contains("intrinsics.fy: expected a number, got 'abc'"));
+  CHECK_THAT(errorOf(replaced(kValid, "width: 640\n", "")), Catch::Contains("width: missing"));
+  CHECK_THAT(errorOf(replaced(kValid, "width: 640", "width: 6.5")), Catch::Contains("width"));
+  CHECK_THAT(errorOf(replaced(kValid, "[0, 0, -1], [0, 1, 0]", "[0, 0, -1], [0, 2, 0]")),
+             Catch::Contains("extrinsics.rotation: not orthonormal"));
+  CHECK_THAT(errorOf(replaced(kValid, "[0, 0, -1], [0, 1, 0]", "[0, 0, 1], [0, 1, 0]")),
+             Catch::Contains("extrinsics.rotation") && Catch::Contains("reflection"));
+  CHECK_THAT(errorOf(replaced(kValid, "[0, 1, 0]]", "[0, 1]]")),
+             Catch::Contains("extrinsics.rotation[2]: expected 3 numbers"));
+  CHECK_THAT(errorOf(replaced(kValid, "translation: [0.0, 1.2, 0.7]", "translation: [0, 1]")),
+             Catch::Contains("extrinsics.translation: expected [x, y, z]"));
+  CHECK_THAT(errorOf(replaced(kValid, "  rotation: [[1, 0, 0], [0, 0, -1], [0, 1, 0]]\n", "")),
+             Catch::Contains("extrinsics: missing rotation"));
+  CHECK_THAT(errorOf(replaced(kValid, "rotation: [[1, 0, 0], [0, 0, -1], [0, 1, 0]]",
+                              "look_at: {target: [0, 0, 0.7], up: [0, 1, 0]}")),
+             Catch::Contains("extrinsics.look_at") && Catch::Contains("parallel"));
+  CHECK_THAT(errorOf(kValid + "depth_scale: 0\n"), Catch::Contains("depth_scale"));
+  CHECK_THAT(errorOf(kValid + "depth_range: [2, 1]\n"), Catch::Contains("depth_range"));
+  CHECK_THAT(errorOf("width: [640\n"), Catch::Contains("cam.yaml: malformed YAML at line"));
+  CHECK_THAT(errorOf("- 1\n"), Catch::Contains("expected a mapping"));
+  CHECK_THROWS_WITH(loadCamera("/nonexistent/cam.yaml"),
+                    Catch::Contains("/nonexistent/cam.yaml: cannot open camera file"));
+}

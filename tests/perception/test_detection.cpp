@@ -1,0 +1,291 @@
+#include <unistd.h>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "cgrasp/kinematics/ArmFile.h"
+#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/perception/ConvexHull.h"
+#include "cgrasp/perception/DepthRenderer.h"
+#include "cgrasp/perception/ObjectDetector.h"
+#include "cgrasp/perception/SceneWriter.h"
+
+using namespace cgrasp;
+using namespace cgrasp::perception;
+using Eigen::Vector2d;
+
+namespace {
+
+const std::string kData = std::string(CGRASP_SOURCE_DIR) + "/data";
+
+CameraModel kinect() {
+  return loadCamera(kData + "/cameras/kinect_overhead.yaml");
+}
+
+/// The example scene's objects at distinct heights.
+std::vector<Prism> examplePrisms() {
+  const Scene scene = loadScene(kData + "/scenes/example.yaml");
+  std::vector<Prism> prisms;
+  const double heights[] = {0.12, 0.15, 0.08};
+  for (size_t i = 0; i < scene.objects.size(); ++i)
+    prisms.push_back({scene.objects[i], heights[i]});
+  return prisms;
+}
+
+/// What an overhead camera can recover: the convex hull of the footprint (a circle as a
+/// 720-gon, within 0.2 um of the true circle for these radii).
+std::vector<Vector2d> groundTruthHull(const SceneObject& o) {
+  if (o.kind != SceneObject::Kind::Circle) return convexHull(o.outline());
+  std::vector<Vector2d> c;
+  for (int i = 0; i < 720; ++i) {
+    const double a = i * 3.141592653589793 / 360.0;
+    c.push_back(o.center + o.radius * Vector2d(std::cos(a), std::sin(a)));
+  }
+  return c;
+}
+
+Vector2d outlineCentroid(const std::vector<Vector2d>& p) {
+  const double area = signedArea(p);
+  Vector2d c = Vector2d::Zero();
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vector2d& a = p[i];
+    const Vector2d& b = p[(i + 1) % p.size()];
+    c += (a + b) * (a.x() * b.y() - b.x() * a.y());
+  }
+  return c / (6.0 * area);
+}
+
+bool fullyInView(const CameraModel& cam, const Prism& p) {
+  std::vector<Vector2d> outline = groundTruthHull(p.footprint);
+  for (const Vector2d& v : outline) {
+    for (double y : {0.0, p.height}) {
+      double u = 0, w = 0, d = 0;
+      if (!cam.project({v.x(), y, v.y()}, &u, &w, &d)) return false;
+      if (u < 0 || w < 0 || u > cam.width - 1 || w > cam.height - 1) return false;
+    }
+  }
+  return true;
+}
+
+struct Match {
+  const DetectedObject* detected = nullptr;
+  double hausdorff = 0.0;
+};
+
+/// Pairs every prism with the detection nearest its centroid, requiring a one-to-one match.
+std::vector<Match> match(const std::vector<Prism>& truth, const DetectionResult& r) {
+  std::vector<Match> out;
+  std::set<const DetectedObject*> used;
+  for (const Prism& p : truth) {
+    const auto gt = groundTruthHull(p.footprint);
+    const Vector2d c = outlineCentroid(gt);
+    const DetectedObject* best = nullptr;
+    for (const DetectedObject& d : r.objects) {
+      if (!best || (d.centroid - c).norm() < (best->centroid - c).norm()) best = &d;
+    }
+    REQUIRE(best != nullptr);
+    CHECK(used.insert(best).second);
+    out.push_back({best, hausdorffDistance(best->outline, gt)});
+  }
+  return out;
+}
+
+void requireMatches(const std::vector<Prism>& truth, const DetectionResult& r, double tolerance,
+                    double height_tolerance) {
+  REQUIRE(r.table.found);
+  REQUIRE(r.objects.size() == truth.size());
+  const auto matches = match(truth, r);
+  for (size_t i = 0; i < truth.size(); ++i) {
+    INFO("object " << truth[i].footprint.id << " detected as " << matches[i].detected->id);
+    CHECK(matches[i].hausdorff < tolerance);
+    CHECK(matches[i].detected->height == Approx(truth[i].height).margin(height_tolerance));
+    CHECK(signedArea(matches[i].detected->outline) > 0.0);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("Rendered example scene: outlines within a few mm, heights, ids by distance") {
+  const CameraModel cam = kinect();
+  const auto truth = examplePrisms();
+  const DepthImage depth = renderDepth(cam, truth);
+  for (TableModel model : {TableModel::Ransac, TableModel::Calibrated}) {
+    DetectionOptions o;
+    o.table = model;
+    const DetectionResult r = detectObjects(depth, cam, o);
+    requireMatches(truth, r, 0.005, 0.002);
+    CHECK(r.table.plane.normal.y() == Approx(1.0).margin(1e-6));
+    CHECK(r.table.plane.offset == Approx(0.0).margin(1e-4));
+    CHECK(r.valid_pixels == 640 * 480);
+    // Ids rank by distance from the base: the can (0.46 m), the box (0.79 m), the crate.
+    const auto m = match(truth, r);
+    CHECK(m[1].detected->id == "object_1");
+    CHECK(m[0].detected->id == "object_2");
+    CHECK(m[2].detected->id == "object_3");
+    for (size_t i = 1; i < r.objects.size(); ++i) {
+      CHECK(r.objects[i - 1].centroid.norm() <= r.objects[i].centroid.norm());
+    }
+    CHECK(r.timing.total > 0.0);
+    CHECK(r.timing.total >= r.timing.back_projection + r.timing.table_plane);
+  }
+}
+
+TEST_CASE("The 16-bit millimetre round trip and depth noise with dropout stay within 1 cm") {
+  const CameraModel cam = kinect();
+  const auto truth = examplePrisms();
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("cgrasp_noisy_depth_" + std::to_string(getpid()) + ".pgm"))
+                               .string();
+  RenderOptions ro;
+  ro.noise_sigma = 0.003;
+  ro.dropout = 0.15;
+  ro.seed = 42;
+  writeDepthPgm(path, renderDepth(cam, truth, ro), cam.depth_scale);
+  const DepthImage depth = readDepthImage(path, cam.depth_scale);
+  CHECK(depth.validCount() == Approx(0.85 * 640 * 480).epsilon(0.01));
+  const DetectionResult r = detectObjects(depth, cam);
+  requireMatches(truth, r, 0.01, 0.002);
+  CHECK(r.table.rms == Approx(0.003).margin(0.0008));
+  // A thousand noisy table points clear 1 cm but none of their clusters is an object.
+  CHECK(r.rejected_clusters > 0);
+
+  // Same input, same answer.
+  const DetectionResult again = detectObjects(depth, cam);
+  REQUIRE(again.objects.size() == r.objects.size());
+  for (size_t i = 0; i < r.objects.size(); ++i) {
+    CHECK(again.objects[i].outline == r.objects[i].outline);
+    CHECK(again.objects[i].id == r.objects[i].id);
+  }
+}
+
+TEST_CASE("An empty table yields no objects, with or without noise") {
+  const CameraModel cam = kinect();
+  RenderOptions ro;
+  for (double sigma : {0.0, 0.003}) {
+    ro.noise_sigma = sigma;
+    const DetectionResult r = detectObjects(renderDepth(cam, {}, ro), cam);
+    CHECK(r.table.found);
+    CHECK(r.objects.empty());
+  }
+  // Nothing in view at all: no table, no objects.
+  ro.noise_sigma = 0.0;
+  ro.table_max = Eigen::Vector2d(-5.0, -5.0);
+  const DetectionResult none = detectObjects(renderDepth(cam, {}, ro), cam);
+  CHECK_FALSE(none.table.found);
+  CHECK(none.objects.empty());
+  CHECK(none.valid_pixels == 0);
+}
+
+TEST_CASE("RANSAC absorbs a camera mounted 3 cm lower than calibrated; y = 0 does not") {
+  CameraModel real = kinect();
+  // Oblique: from the -x side of the table, 32 degrees off vertical.
+  const Eigen::Vector3d eye(-0.7, 1.1, 0.7);
+  real.translation = eye;
+  real.rotation = lookAtRotation(eye, {0.0, 0.0, 0.7}, {0.0, 1.0, 0.0});
+  const std::vector<Prism> truth = examplePrisms();
+  for (const Prism& p : truth) REQUIRE(fullyInView(real, p));
+  RenderOptions ro;
+  ro.noise_sigma = 0.002;
+  const DepthImage depth = renderDepth(real, truth, ro);
+  CameraModel believed = real;
+  believed.translation.y() += 0.03;
+  const DetectionResult r = detectObjects(depth, believed);
+  // The oblique view sees sides and loses a sliver of each top to perspective: 1 cm holds.
+  requireMatches(truth, r, 0.01, 0.003);
+  CHECK(r.table.plane.offset == Approx(-0.03).margin(0.002));
+
+  DetectionOptions calibrated;
+  calibrated.table = TableModel::Calibrated;
+  const DetectionResult wrong = detectObjects(depth, believed, calibrated);
+  CHECK(wrong.table.inliers < r.table.inliers / 10);
+  CHECK(wrong.objects.size() == 1);  // the whole table is "above" y = 0
+}
+
+TEST_CASE("Shapes: a non-convex object gives its hull; close, tiny and flat objects") {
+  const CameraModel cam = kinect();
+  const SceneObject ell = SceneObject::makePolygon(
+      "ell", {{-0.4, 0.5}, {-0.2, 0.5}, {-0.2, 0.56}, {-0.34, 0.56}, {-0.34, 0.7}, {-0.4, 0.7}});
+  const SceneObject left = SceneObject::makeBox("left", {0.1, 0.5}, {0.08, 0.08}, 0.4);
+  const SceneObject right = SceneObject::makeBox("right", {0.21, 0.5}, {0.08, 0.08}, 0.0);
+  const SceneObject tiny = SceneObject::makeBox("tiny", {0.0, 1.0}, {0.01, 0.01}, 0.0);
+  const SceneObject flat = SceneObject::makeCircle("flat", {0.4, 1.0}, 0.06);
+  const std::vector<Prism> truth = {{ell, 0.05}, {left, 0.1}, {right, 0.03}};
+  std::vector<Prism> all = truth;
+  all.push_back({tiny, 0.05});
+  all.push_back({flat, 0.005});
+  const DetectionResult r = detectObjects(renderDepth(cam, all), cam);
+  requireMatches(truth, r, 0.005, 0.002);
+  CHECK(r.rejected_clusters >= 1);  // the 1 cm^2 box is below the 2 cm^2 minimum
+  DetectionOptions low;
+  low.min_height = 0.003;
+  low.min_cluster_area = 5e-5;
+  CHECK(detectObjects(renderDepth(cam, all), cam, low).objects.size() == 5);
+}
+
+TEST_CASE("Colour from a registered RGB image, region of interest, simplification") {
+  const CameraModel cam = kinect();
+  const auto truth = examplePrisms();
+  const RenderedView view = renderView(cam, truth);
+  const DetectionResult r = detectObjects(view.depth, cam, {}, &view.color);
+  REQUIRE(r.objects.size() == 3);
+  const auto m = match(truth, r);
+  for (size_t i = 0; i < truth.size(); ++i) {
+    REQUIRE(m[i].detected->has_color);
+    // Between the side shade (3/4) and the top colour, channel by channel.
+    const auto c = objectColor(i);
+    for (int ch = 0; ch < 3; ++ch) {
+      const double seen = m[i].detected->color[ch] * 255.0;
+      CHECK(seen >= 0.75 * c[static_cast<size_t>(ch)] - 1.0);
+      CHECK(seen <= c[static_cast<size_t>(ch)] + 1e-9);
+    }
+  }
+  DetectionOptions roi;
+  roi.roi_min = {0.0, 0.0};  // keeps the box and the crate, drops the can at x < 0
+  roi.roi_max = {1.0, 1.5};
+  CHECK(detectObjects(view.depth, cam, roi).objects.size() == 2);
+
+  DetectionOptions raw;
+  raw.simplify_tolerance = 0.0;
+  const DetectionResult full = detectObjects(view.depth, cam, raw);
+  for (size_t i = 0; i < full.objects.size(); ++i) {
+    CHECK(full.objects[i].outline.size() >= r.objects[i].outline.size());
+    CHECK(hausdorffDistance(full.objects[i].outline, r.objects[i].outline) <= 0.002 + 1e-9);
+  }
+}
+
+TEST_CASE("Detections become a valid scene that writes and reads back") {
+  const CameraModel cam = kinect();
+  const DetectionResult r = detectObjects(renderDepth(cam, examplePrisms()), cam);
+  Scene scene(loadArm("octarm"));
+  scene.source = "detected";
+  scene.objects = toSceneObjects(r);
+  scene.target = scene.objects.at(1).id;
+  REQUIRE_NOTHROW(validateScene(scene));
+  const std::string text = sceneToYaml(scene, "octarm", "detected by test");
+  const Scene back = parseScene(text, "back", ".");
+  REQUIRE(back.objects.size() == scene.objects.size());
+  CHECK(back.target == scene.target);
+  for (size_t i = 0; i < back.objects.size(); ++i) {
+    CHECK(back.objects[i].id == scene.objects[i].id);
+    CHECK(hausdorffDistance(back.objects[i].polygon, scene.objects[i].polygon) < 1e-6);
+  }
+}
+
+TEST_CASE("Mismatched images and bad options are InputErrors") {
+  const CameraModel cam = kinect();
+  const DepthImage small(320, 240);
+  CHECK_THROWS_WITH(detectObjects(small, cam),
+                    Catch::Contains("320x240") && Catch::Contains("kinect_overhead.yaml"));
+  const DepthImage depth(640, 480);
+  const RgbImage rgb(320, 240);
+  CHECK_THROWS_AS(detectObjects(depth, cam, {}, &rgb), InputError);
+  DetectionOptions o;
+  o.min_height = 0.0;
+  CHECK_THROWS_WITH(detectObjects(depth, cam, o), Catch::Contains("min_height"));
+  o = {};
+  o.cell_size = -1;
+  CHECK_THROWS_WITH(detectObjects(depth, cam, o), Catch::Contains("cell_size"));
+  CHECK_THROWS_WITH(renderDepth(cam, {{SceneObject::makeCircle("c", {0, 1}, 0.1), -0.1}}),
+                    Catch::Contains("'c'") && Catch::Contains("height"));
+}
