@@ -3,8 +3,8 @@
 #include "cgrasp/goals/GraspCases.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -23,10 +23,21 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
+// sin(x)/x from a known sin x, exact near 0 (the Taylor series of Sinc.h's sinc).
+double sincFrom(double x, double sin_x) {
+  if (std::abs(x) < 1e-3) {
+    const double x2 = x * x;
+    return 1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0));
+  }
+  return sin_x / x;
+}
+
+// v as printf's %.4g would write it (std::to_chars is specified so), without printf's cost.
 std::string num(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
+  const std::to_chars_result r =
+      std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 4);
+  return std::string(buf, r.ptr);
 }
 std::string interval(double lo, double hi) {
   return "[" + num(lo) + ", " + num(hi) + "]";
@@ -49,25 +60,30 @@ double headingChange(double theta, double kappa) {
 // Curvature of the section that leaves `from` and ends tangent to (c, r), the next
 // section continuing on that circle with curvature -sigma / r. False when `from` is on
 // or inside the circle (no such section ends on it from outside).
-bool tangentCurvature(const PlanarPose& from, const Eigen::Vector2d& c, double r, double sigma,
-                      double* kappa, Eigen::Vector2d* w) {
-  *w = c - from.point;
+bool tangentCurvature(const Eigen::Vector2d& from, const Eigen::Vector2d& n,
+                      const Eigen::Vector2d& c, double r, double sigma, double* kappa,
+                      Eigen::Vector2d* w) {
+  *w = c - from;
   const double power = w->squaredNorm() - r * r;
   if (!(power > 1e-12 * r * r)) return false;
-  *kappa = 2.0 * (w->dot(normalAt(from.heading)) + sigma * r) / power;
+  *kappa = 2.0 * (w->dot(n) + sigma * r) / power;
   return true;
 }
 
-// The end of that section: its length and end pose. The end normal is
-// normalize(n - kappa w), finite for every kappa including 0.
-bool completeArc(const PlanarPose& from, const Eigen::Vector2d& w, double kappa,
-                 const Eigen::Vector2d& c, double r, double sigma, double* length,
-                 PlanarPose* end) {
-  const Eigen::Vector2d n = normalAt(from.heading);
+// The end of that section: its length and end pose, from the start's unit tangent t and
+// normal n (so no trigonometry but one atan2). The end normal is normalize(n - kappa w),
+// finite for every kappa including 0. The turn delta follows from
+// (cos delta, sin delta) = (1 - kappa n.w, -kappa n x w) / |n - kappa w|; a small turn's
+// length is the chord over sinc(delta / 2), with sin(delta / 2) from the half-angle
+// formula (|delta| <= pi/2 there), which stays exact as kappa -> 0.
+bool completeArc(const PlanarPose& from, const Eigen::Vector2d& t, const Eigen::Vector2d& n,
+                 const Eigen::Vector2d& w, double kappa, const Eigen::Vector2d& c, double r,
+                 double sigma, double* length, PlanarPose* end) {
   const Eigen::Vector2d m = n - kappa * w;
   const double norm = m.norm();
   if (!(norm > 1e-15)) return false;  // concentric: no tangency
-  const double theta = std::atan2(-kappa * cross(n, w), 1.0 - kappa * n.dot(w));
+  const double x = 1.0 - kappa * n.dot(w), y = -kappa * cross(n, w);
+  const double theta = std::atan2(y, x);
   const double delta = headingChange(theta, kappa);
   end->point = c + (sigma * r / norm) * m;
   end->heading = from.heading + delta;
@@ -75,7 +91,11 @@ bool completeArc(const PlanarPose& from, const Eigen::Vector2d& w, double kappa,
     *length = delta / kappa;  // a large turn implies kappa far from 0
   } else {
     const double half = 0.5 * delta;
-    *length = (end->point - from.point).dot(tangentAt(from.heading + half)) / sinc(half);
+    const double cos_half = std::sqrt(0.5 * (1.0 + x / norm));
+    const double sin_half = y / (2.0 * norm * cos_half);
+    const Eigen::Vector2d chord = end->point - from.point;
+    // The chord runs along t(psi + delta/2) = cos(half) t + sin(half) n.
+    *length = chord.dot(cos_half * t + sin_half * n) / sincFrom(half, sin_half);
   }
   return true;
 }
@@ -132,12 +152,22 @@ struct Eval14 {
 Eval14 evaluate14(const Arm& arm, const ObjectCircle& cir, double k1, double s1, double sigma,
                   double tol) {
   Eval14 e;
-  const PlanarPose p1 = advance(PlanarPose{}, k1, s1);
+  // Section 1's tip from one sincos: p1 = s1 (sinc(theta) T0 + cosc(theta) N0) with
+  // T0 = (0, 1), N0 = (-1, 0), and its heading theta = kappa1 s1.
+  const double theta = k1 * s1;
+  const double sn = std::sin(theta), cs = std::cos(theta);
+  const double sc = sincFrom(theta, sn);
+  // (1 - cos x)/x = sin^2 x / (x (1 + cos x)) has no cancellation for small x.
+  const double cc = std::abs(theta) < 1.0 ? sn * sc / (1.0 + cs) : (1.0 - cs) / theta;
+  PlanarPose p1;
+  p1.point = {-s1 * cc, s1 * sc};
+  p1.heading = theta;
+  const Eigen::Vector2d t1(-sn, cs), n1(-cs, -sn);
   Eigen::Vector2d w;
-  if (!tangentCurvature(p1, cir.center, cir.radius, sigma, &e.kappa2, &w)) return e;
+  if (!tangentCurvature(p1.point, n1, cir.center, cir.radius, sigma, &e.kappa2, &w)) return e;
   const double k2 = e.kappa2, k3 = -sigma / cir.radius;
   PlanarPose p2;
-  if (!completeArc(p1, w, k2, cir.center, cir.radius, sigma, &e.s2, &p2)) return e;
+  if (!completeArc(p1, t1, n1, w, k2, cir.center, cir.radius, sigma, &e.s2, &p2)) return e;
   const bool external12 = k1 * k2 <= 0.0, external23 = k2 * k3 <= 0.0;
   e.status = Status::kNoCase;
   if (!external12 && std::abs(k1) > std::abs(k2)) return e;  // C2 contains C1: no case
@@ -323,56 +353,83 @@ void solveTangentCases(const std::shared_ptr<const Arm>& arm, const ObjectCircle
       }
     }
   }
-  for (int c = 0; c < 4; ++c) {
-    CaseReport report;
-    report.grasp_case = c + 1;
-    const CaseStats& st = stats[c];
-    std::vector<ParameterCell> cells;
-    std::vector<TangentFamily::Corner> corners;
-    for (int sheet = 0; sheet < 2; ++sheet) {
-      if (!sheet_problem[sheet].empty()) continue;
-      for (int i = 0; i < side; ++i) {
-        for (int j = 0; j < side; ++j) {
-          const Eval14& e = grid[at(sheet, i, j)];
-          if (e.status == Status::kOk && e.grasp_case == c + 1) {
-            corners.push_back({sheet, sec1.kappa.min + dk * i, sec1.length.min + ds * j});
-          }
-          if (i == g || j == g) continue;
-          // A cell is active when the hull of its corners' kappa2 (and s2, where known)
-          // meets section 2's ranges: smooth closed forms make the hull a close estimate
-          // of the cell's values, so thin feasible bands between grid points are kept.
-          // Where the corners disagree on the case, a sliver of this case may pass
-          // between them: then every corner with values bounds the hull.
-          double k_lo = kInf, k_hi = -kInf, s_lo = kInf, s_hi = -kInf;
-          bool mine = false, mixed = false;
-          const int first = grid[at(sheet, i, j)].grasp_case;
-          for (int di = 0; di < 2; ++di) {
-            for (int dj = 0; dj < 2; ++dj) {
-              const Eval14& q = grid[at(sheet, i + di, j + dj)];
-              mine |= q.grasp_case == c + 1;
-              mixed |= q.grasp_case != first;
-            }
-          }
-          bool classified = false;
-          for (int di = 0; di < 2 && (mine || mixed); ++di) {
-            for (int dj = 0; dj < 2; ++dj) {
-              const Eval14& q = grid[at(sheet, i + di, j + dj)];
-              if (mine ? q.grasp_case != c + 1 : q.status == Status::kInside) continue;
-              classified = true;
-              k_lo = std::min(k_lo, q.kappa2);
-              k_hi = std::max(k_hi, q.kappa2);
-            }
-          }
-          if (!classified || k_lo > sec2.kappa.max || k_hi < sec2.kappa.min) continue;
-          for (int di = 0; di < 2; ++di) {
-            for (int dj = 0; dj < 2; ++dj) {
-              const Eval14& q = grid[at(sheet, i + di, j + dj)];
-              if (mine ? q.grasp_case != c + 1 : q.status == Status::kInside) continue;
-              const Eval14& f = full(sheet, i + di, j + dj);
-              if (f.status < Status::kKappa2) continue;
-              s_lo = std::min(s_lo, f.s2);
-              s_hi = std::max(s_hi, f.s2);
-            }
+  // Active cells of all four cases in one pass over the grid (the case of a point follows
+  // from its curvature signs, so one evaluation serves every case). A cell is active for a
+  // case when the hull of its corners' kappa2 (and s2, where known) meets section 2's
+  // ranges: smooth closed forms make the hull a close estimate of the cell's values, so
+  // thin feasible bands between grid points are kept. Where the corners disagree on the
+  // case, a sliver of any case may pass between them: then every corner with values
+  // bounds the hull.
+  std::vector<ParameterCell> case_cells[4];
+  for (auto& v : case_cells) v.reserve(static_cast<size_t>(2 * g * g));
+  // A byte per grid point for a quick rejection of most cells: its case (bits 0-2),
+  // whether it is unclassified (section 1 ends inside the circle, bit 3), and where its
+  // kappa2 lies relative to section 2's range (bit 4 below, 5 inside, 6 above).
+  std::vector<unsigned char> code(grid.size(), 0);
+  for (size_t k = 0; k < grid.size(); ++k) {
+    const Eval14& e = grid[k];
+    unsigned c = static_cast<unsigned>(e.grasp_case);
+    if (e.status == Status::kInside) {
+      c |= 8u;
+    } else {
+      c |= e.kappa2 < sec2.kappa.min ? 16u : (e.kappa2 > sec2.kappa.max ? 64u : 32u);
+    }
+    code[k] = static_cast<unsigned char>(c);
+  }
+  for (int sheet = 0; sheet < 2; ++sheet) {
+    if (!sheet_problem[sheet].empty()) continue;
+    for (int i = 0; i < g; ++i) {
+      for (int j = 0; j < g; ++j) {
+        const size_t idx[4] = {at(sheet, i, j), at(sheet, i, j + 1), at(sheet, i + 1, j),
+                               at(sheet, i + 1, j + 1)};
+        {
+          // Every kappa2 hull below is a sub-hull of the hull of all classified corners:
+          // when those all lie on one side of section 2's range, so does every hull. Nor
+          // is a cell of any case when its corners agree on "no case".
+          const unsigned c0 = code[idx[0]], c1 = code[idx[1]], c2 = code[idx[2]], c3 = code[idx[3]];
+          const unsigned sides = (c0 | c1 | c2 | c3) >> 4;
+          if (sides == 0u || sides == 1u || sides == 4u) continue;
+          const bool same_case = (((c0 ^ c1) | (c0 ^ c2) | (c0 ^ c3)) & 7u) == 0u;
+          if (same_case && (c0 & 7u) == 0u) continue;
+        }
+        // kappa2 hulls of the corners of each case (index 0: classified, no case) and of
+        // every classified corner, in one sweep over the four corners.
+        double k_lo[5], k_hi[5];
+        std::fill(k_lo, k_lo + 5, kInf);
+        std::fill(k_hi, k_hi + 5, -kInf);
+        double all_lo = kInf, all_hi = -kInf;
+        const int first = grid[idx[0]].grasp_case;
+        unsigned present = 0;
+        bool mixed = false;
+        for (size_t q : idx) {
+          const Eval14& e = grid[q];
+          mixed |= e.grasp_case != first;
+          if (e.status == Status::kInside) continue;
+          const size_t gc = static_cast<size_t>(e.grasp_case);
+          present |= 1u << gc;
+          k_lo[gc] = std::min(k_lo[gc], e.kappa2);
+          k_hi[gc] = std::max(k_hi[gc], e.kappa2);
+          all_lo = std::min(all_lo, e.kappa2);
+          all_hi = std::max(all_hi, e.kappa2);
+        }
+        if ((present & 0x1eu) == 0 && !mixed) continue;
+        if (all_lo > sec2.kappa.max || all_hi < sec2.kappa.min) continue;
+        for (int c = 0; c < 4; ++c) {
+          const bool mine = (present >> (c + 1)) & 1u;
+          if (!mine && !mixed) continue;
+          const double lo = mine ? k_lo[c + 1] : all_lo, hi = mine ? k_hi[c + 1] : all_hi;
+          if (lo > sec2.kappa.max || hi < sec2.kappa.min) continue;
+          auto counts = [&](size_t q) {
+            return mine ? grid[q].grasp_case == c + 1 : grid[q].status != Status::kInside;
+          };
+          double s_lo = kInf, s_hi = -kInf;
+          for (int d = 0; d < 4; ++d) {
+            const size_t q = idx[d];
+            if (!counts(q)) continue;
+            const Eval14& f = full(sheet, i + d / 2, j + d % 2);
+            if (f.status < Status::kKappa2) continue;
+            s_lo = std::min(s_lo, f.s2);
+            s_hi = std::max(s_hi, f.s2);
           }
           if (s_lo > sec2.length.max || s_hi < sec2.length.min) continue;
           ParameterCell cell;
@@ -381,10 +438,31 @@ void solveTangentCases(const std::shared_ptr<const Arm>& arm, const ObjectCircle
           cell.hi = {cell.lo[0] + dk, cell.lo[1] + ds, s3[sheet].max};
           cell.weight =
               std::max(dk, 1e-300) * std::max(ds, 1e-300) * std::max(s3[sheet].width(), 1e-300);
-          cells.push_back(cell);
+          case_cells[c].push_back(cell);
         }
       }
     }
+  }
+  // Feasible grid points, once every lazy evaluation is in.
+  std::vector<TangentFamily::Corner> case_corners[4];
+  for (int sheet = 0; sheet < 2; ++sheet) {
+    if (!sheet_problem[sheet].empty()) continue;
+    for (int i = 0; i < side; ++i) {
+      for (int j = 0; j < side; ++j) {
+        const Eval14& e = grid[at(sheet, i, j)];
+        if (e.status == Status::kOk) {
+          case_corners[e.grasp_case - 1].push_back(
+              {sheet, sec1.kappa.min + dk * i, sec1.length.min + ds * j});
+        }
+      }
+    }
+  }
+  for (int c = 0; c < 4; ++c) {
+    CaseReport report;
+    report.grasp_case = c + 1;
+    const CaseStats& st = stats[c];
+    std::vector<ParameterCell>& cells = case_cells[c];
+    std::vector<TangentFamily::Corner>& corners = case_corners[c];
     if (corners.empty() && !cells.empty()) {
       // No grid point is feasible but some cells may be: look inside them.
       std::mt19937_64 rng(0x9e3779b97f4a7c15ull + static_cast<unsigned>(c));
@@ -453,7 +531,8 @@ BaseArc baseArc(const Arm& arm, const ObjectCircle& cir, double sigma, int exter
   BaseArc b;
   b.sigma = sigma;
   Eigen::Vector2d w;
-  if (!tangentCurvature(PlanarPose{}, cir.center, cir.radius, sigma, &b.k1, &w)) {
+  const Eigen::Vector2d t0(0.0, 1.0), n0(-1.0, 0.0);  // at the base, heading 0
+  if (!tangentCurvature(Eigen::Vector2d::Zero(), n0, cir.center, cir.radius, sigma, &b.k1, &w)) {
     b.problem = "out of reach: the arm's base lies inside the object circle";
     return b;
   }
@@ -461,7 +540,7 @@ BaseArc baseArc(const Arm& arm, const ObjectCircle& cir, double sigma, int exter
   // The base outside the circle makes an internal tangency one where C1 contains it.
   b.grasp_case = b.k1 * k2 <= 0.0 ? external_case : internal_case;
   const SectionSpec& sec1 = arm.section(0);
-  if (!completeArc(PlanarPose{}, w, b.k1, cir.center, cir.radius, sigma, &b.s1, &b.p1)) {
+  if (!completeArc(PlanarPose{}, t0, n0, w, b.k1, cir.center, cir.radius, sigma, &b.s1, &b.p1)) {
     b.problem = "out of reach: section 1 cannot end tangent to the object circle";
   } else if (!sec1.kappa.contains(b.k1, tol)) {
     b.problem = "curvature out of range: kappa1 = " + num(b.k1) + " 1/m, section 1 allows " +

@@ -214,3 +214,72 @@ TEST_CASE("convex decomposition covers a non-convex polygon with convex parts") 
   const std::vector<Eigen::Vector2d> ell = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
   REQUIRE(convexDecomposition(ell).size() == 2);
 }
+
+TEST_CASE("the exact checker's fast tests agree with the reference arc distances") {
+  // Reference: PlanarGeometry's distance(arc, point) and distance(arc, segment), which the
+  // checker's boolean tests and its trig-free distances do not use. Both must agree on
+  // every configuration (straight and nearly straight sections included), on collides and
+  // on margins, also for configurations near contact.
+  std::mt19937 rng(11);
+  int colliding = 0, near_contact = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Scene scene = test::randomScene(rng);
+    const ExactPlanarChecker checker(scene);
+    const int target = scene.targetIndex();
+    for (int k = 0; k < 50; ++k) {
+      const Configuration q = test::randomConfiguration(scene.arm, rng);
+      const auto tips = planarTips(q);
+      Arc arcs[3];
+      for (int i = 0; i < 3; ++i) {
+        arcs[i] = Arc::fromHeading(tips[static_cast<size_t>(i)].point,
+                                   tips[static_cast<size_t>(i)].heading, q.kappa[i], q.length[i]);
+      }
+      Margins ref{1e300, 1e300, 1e300};
+      for (size_t o = 0; o < scene.objects.size(); ++o) {
+        const SceneObject& obj = scene.objects[o];
+        for (int i = 0; i < 3; ++i) {
+          double d = 0.0;
+          if (obj.kind == SceneObject::Kind::Circle) {
+            d = std::max(0.0, distance(arcs[i], obj.center) - obj.radius);
+          } else {
+            const auto v = obj.outline();
+            bool inside = false;
+            const Eigen::Vector2d x = arcs[i].start;
+            for (size_t a = 0, b = v.size() - 1; a < v.size(); b = a++) {
+              if ((v[a].y() > x.y()) != (v[b].y() > x.y()) &&
+                  x.x() < (v[b].x() - v[a].x()) * (x.y() - v[a].y()) / (v[b].y() - v[a].y()) +
+                              v[a].x()) {
+                inside = !inside;
+              }
+            }
+            d = 1e300;
+            for (size_t a = 0; a < v.size(); ++a) {
+              d = std::min(d, distance(arcs[i], Arc::segment(v[a], v[(a + 1) % v.size()])));
+            }
+            if (inside) d = 0.0;
+          }
+          const double r =
+              scene.arm.section(i).radius - (static_cast<int>(o) == target ? scene.squeeze : 0.0);
+          double& slot = static_cast<int>(o) == target ? ref.target : ref.objects;
+          slot = std::min(slot, d - r);
+        }
+      }
+      ref.self =
+          distance(arcs[0], arcs[2]) - scene.arm.section(0).radius - scene.arm.section(2).radius;
+      const Margins m = checker.margins(q);
+      INFO("trial " << trial << " kappa " << q.kappa.transpose() << " length "
+                    << q.length.transpose());
+      REQUIRE(m.objects == Approx(ref.objects).margin(1e-12));
+      REQUIRE(m.target == Approx(ref.target).margin(1e-12));
+      REQUIRE(m.self == Approx(ref.self).margin(1e-12));
+      const double margin = ref.min();
+      if (std::abs(margin) > 1e-9 + 1e-12) {
+        REQUIRE(checker.collides(q) == (margin < -1e-9));
+      }
+      if (margin < -1e-9) ++colliding;
+      if (std::abs(margin) < 5e-3) ++near_contact;
+    }
+  }
+  REQUIRE(colliding > 2000);
+  REQUIRE(near_contact > 100);
+}

@@ -26,6 +26,10 @@ class ExactPlanarChecker : public CollisionChecker {
 
   /// Exact distance from a section arc to object k's solid outline (0 when they overlap).
   double objectDistance(const Arc& arc, int k) const;
+  /// A section's arc with its end, turn and tight box, for the exact tests (defined and used
+  /// only inside the implementation).
+  struct SectionGeometry;
+
   /// The backbone arcs of q, base first; `arcs` holds q.sections() entries.
   static void sectionArcs(const Configuration& q, Arc* arcs, Box2* boxes);
 
@@ -39,10 +43,13 @@ class ExactPlanarChecker : public CollisionChecker {
     std::vector<Box2> edge_boxes;
     Box2 box;
   };
-  /// Distance when below `cutoff`; otherwise some value >= cutoff.
-  double objectDistance(const Arc& arc, const Box2& arc_box, const Object& o, double cutoff) const;
+  /// Exact distance from a section to object o when below `cutoff`; otherwise some value
+  /// >= cutoff.
+  static double objectDistance(const SectionGeometry& g, const Object& o, double cutoff);
 
   std::vector<Object> objects_;
+  std::vector<int> order_;  ///< object indices, circles first (cheapest tests)
+  int target_ = -1;         ///< index of the target object, or -1
 };
 
 }  // namespace cgrasp
