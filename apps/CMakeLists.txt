@@ -1,4 +1,9 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cgrasp/version.h @ONLY)
+file(READ ${PROJECT_SOURCE_DIR}/data/scenes/demo.yaml CGRASP_DEMO_SCENE)
+file(READ ${PROJECT_SOURCE_DIR}/data/cameras/kinect_overhead.yaml CGRASP_DEMO_CAMERA)
+configure_file(demo_data.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cgrasp/demo_data.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/data/scenes/demo.yaml ${PROJECT_SOURCE_DIR}/data/cameras/kinect_overhead.yaml)
 
 # The command-line front end, split so each subcommand lives in its own file.
 # Every *Command.cpp registers one subcommand itself; the glob keeps a new one to one file.

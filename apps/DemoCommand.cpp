@@ -1,52 +1,175 @@
+// cgrasp demo: the paper's whole pipeline on the bundled scene (its operation 3): an
+// overhead depth view of the table, object detection, grasping configurations, a
+// certified path around an obstacle, and the timed trajectory sent to the arm (here a
+// CSV file, or a UDP setpoint stream with --udp).
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <iomanip>
 #include <iostream>
 
 #include "ArmDrawing.h"
 #include "CliSupport.h"
-#include "cgrasp/kinematics/ArmFile.h"
+#include "SceneDrawing.h"
+#include "cgrasp/demo_data.h"
+#include "cgrasp/hw/TimeParameterization.h"
+#include "cgrasp/hw/TrajectorySink.h"
+#include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
+#include "cgrasp/perception/Camera.h"
+#include "cgrasp/perception/DepthRenderer.h"
+#include "cgrasp/perception/ObjectDetector.h"
+#include "cgrasp/planners/GraspPlanning.h"
 
 namespace cgrasp::cli {
 
 namespace {
 struct DemoOptions {
   std::string svg = "demo.svg";
+  std::string trajectory = "demo_trajectory.csv";
+  std::string udp;  // host:port
+  long long seed = 1;
   bool json = false;
 };
 
+double seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Eigen::Vector2d centroid(const SceneObject& o) {
+  if (o.kind == SceneObject::Kind::Circle) return o.center;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  const auto outline = o.outline();
+  for (const auto& p : outline) sum += p;
+  return sum / static_cast<double>(outline.size());
+}
+
 int runDemo(const DemoOptions& o) {
-  const Arm arm = loadArm("octarm");
-  SvgCanvas canvas(3, 1);
-  const std::vector<Configuration> shapes = {{{0.0, 3.5, 0.0}, {0.30, 0.30, 0.40}},
-                                             {{2.0, 3.5, 8.0}, {0.35, 0.40, 0.50}},
-                                             {{-1.5, 3.3, -4.0}, {0.42, 0.44, 0.535}}};
-  nlohmann::json out = nlohmann::json::array();
-  for (size_t i = 0; i < shapes.size(); ++i) {
-    canvas.beginPanel(static_cast<int>(i), {0.0, 0.55}, 0.75,
-                      "OctArm shape " + std::to_string(i + 1));
-    drawArm(canvas, arm, shapes[i]);
-    nlohmann::json points = nlohmann::json::array();
-    for (const auto& p : planarTips(shapes[i])) points.push_back(toJson(p.point));
-    out.push_back({{"points", points}});
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o.seed));
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const Scene truth = parseScene(kDemoSceneYaml, "demo.yaml", ".");
+  const perception::CameraModel camera =
+      perception::parseCamera(kDemoCameraYaml, "kinect_overhead.yaml");
+
+  // 1. What the overhead Kinect would see: the objects as 10 cm prisms, 2 mm depth noise.
+  perception::RenderOptions render;
+  render.noise_sigma = 0.002;
+  render.dropout = 0.02;
+  const perception::DepthImage depth =
+      perception::renderDepth(camera, perception::extrude(truth.objects, 0.10), render);
+
+  // 2. Object detection, then the scene the planner sees: detected outlines, the target
+  //    being the detection nearest the demo's target.
+  const auto t_detect = std::chrono::steady_clock::now();
+  const perception::DetectionResult detection = perception::detectObjects(depth, camera, {});
+  const double detect_time = seconds(t_detect);
+  Scene scene(truth.arm);
+  scene.start = truth.start;
+  scene.wrap = truth.wrap;
+  scene.squeeze = truth.squeeze;
+  scene.source = "demo (detected)";
+  scene.objects = perception::toSceneObjects(detection);
+  if (scene.objects.empty()) throw std::runtime_error("demo: nothing detected");
+  const Eigen::Vector2d wanted = centroid(truth.targetObject());
+  double best = 1e300;
+  for (const auto& obj : scene.objects) {
+    const double d = (centroid(obj) - wanted).norm();
+    if (d < best) {
+      best = d;
+      scene.target = obj.id;
+    }
   }
+
+  // 3-4. Grasping configurations and the path.
+  const auto t_plan = std::chrono::steady_clock::now();
+  GraspProblem problem(scene);
+  const PlanResult plan = planGrasp(problem, PlanRequest{});
+  const double plan_time = seconds(t_plan);
+  if (plan.status != PlanStatus::Exact) {
+    std::cerr << "cgrasp: demo: " << plan.reason << '\n';
+    return kNoSolution;
+  }
+
+  // 5. Time parameterisation and execution.
+  const TimeParameterizer timer(scene.arm);
+  const Trajectory trajectory = timer.parameterize(plan.path, 0.01);
+  CsvTrajectoryWriter(o.trajectory).send(trajectory);
+  if (!o.udp.empty()) {
+    const auto colon = o.udp.rfind(':');
+    if (colon == std::string::npos)
+      throw InputError("--udp: expected HOST:PORT, got '" + o.udp + "'");
+    UdpSetpointStreamer(o.udp.substr(0, colon), std::stoi(o.udp.substr(colon + 1)))
+        .send(trajectory);
+  }
+
+  // The picture: what was detected, the grasp circles and the arm along its path.
+  SvgCanvas canvas(2, 1, 460.0);
+  std::vector<Eigen::Vector2d> backbone;
+  for (const auto& q : plan.path) {
+    for (const auto& p : planarBackbone(q, 4)) backbone.push_back(p.point);
+  }
+  const auto [centre, half] = sceneWindow(scene, backbone);
+  canvas.beginPanel(0, centre, half, "detected objects and the planned path");
+  drawSceneObjects(canvas, scene);
+  for (const auto& c : plan.circles) drawObjectCircle(canvas, c);
+  for (int k = 0; k <= 8; ++k) {
+    const double u = k / 8.0 * static_cast<double>(plan.path.size() - 1);
+    const size_t i = std::min(static_cast<size_t>(u), plan.path.size() - 2);
+    drawArm(canvas, scene.arm,
+            interpolate(plan.path[i], plan.path[i + 1], u - static_cast<double>(i)),
+            k == 8 ? 1.0 : 0.15 + 0.5 * k / 8.0);
+  }
+  const ObjectCircle& c = plan.circles.front();
+  canvas.beginPanel(1, c.center, std::max(0.2, 2.2 * c.radius),
+                    "grasp: case " + std::to_string(plan.grasp_case));
+  drawSceneObjects(canvas, scene);
+  for (const auto& circle : plan.circles) drawObjectCircle(canvas, circle);
+  drawArm(canvas, scene.arm, plan.path.back());
   canvas.save(o.svg);
+
+  const GraspTimings& g = problem.timings();
   if (o.json) {
-    printJson({{"svg", o.svg}, {"shapes", out}});
-  } else {
-    std::cout << "Wrote " << o.svg << ": the OctArm in three shapes\n";
+    printJson({{"objects", scene.objects.size()},
+               {"target", scene.target},
+               {"grasp_case", plan.grasp_case},
+               {"waypoints", plan.path.size()},
+               {"execution_time", trajectory.duration()},
+               {"timings",
+                {{"object_detection", detect_time},
+                 {"grasp_generation", g.object_circles + g.grasping_configurations},
+                 {"path_generation", plan_time - g.object_circles - g.grasping_configurations}}},
+               {"svg", o.svg},
+               {"trajectory", o.trajectory}});
+    return kSolved;
   }
+  std::cout << std::fixed << std::setprecision(1);
+  std::cout << "cgrasp demo: the paper's operation (3), grasp an object while avoiding another\n"
+            << "  detected " << scene.objects.size() << " objects in a 640x480 depth view; target "
+            << scene.target << "\n"
+            << "  grasp: case " << plan.grasp_case << ", path of " << plan.path.size()
+            << " waypoints, executed in " << trajectory.duration() << " s\n"
+            << "  times (paper's Table II): object detection " << detect_time * 1e3
+            << " ms, grasp generation " << (g.object_circles + g.grasping_configurations) * 1e3
+            << " ms, path generation "
+            << (plan_time - g.object_circles - g.grasping_configurations) * 1e3 << " ms\n"
+            << "  wrote " << o.svg << " (picture) and " << o.trajectory << " ("
+            << trajectory.points.size() << " setpoints at 100 Hz)\n";
   return kSolved;
 }
-}  // namespace
 
-namespace {
 void addDemoCommand(CLI::App& app, int* result) {
   auto o = std::make_shared<DemoOptions>();
-  CLI::App* demo = app.add_subcommand("demo", "Run the bundled demo and draw it as SVG");
+  CLI::App* demo =
+      app.add_subcommand("demo", "Detect, grasp, plan and time a trajectory on the bundled scene");
   demo->add_option("--svg", o->svg, "Where to write the picture")->capture_default_str();
+  demo->add_option("--trajectory", o->trajectory, "Where to write the timed trajectory (CSV)")
+      ->capture_default_str();
+  demo->add_option("--udp", o->udp, "Also stream the setpoints to HOST:PORT (UDP)");
+  demo->add_option("--seed", o->seed, "Random seed")->capture_default_str();
   demo->add_flag("--json", o->json, "Print JSON");
   bind(demo, result, [o]() { return runDemo(*o); });
 }
-
 const CommandRegistration registration(0, addDemoCommand);
 }  // namespace
 

@@ -85,8 +85,9 @@ PlanResult planGrasp(GraspProblem& problem, const PlanRequest& request) {
     result.reason = "the path failed verification";
     return result;
   }
-  // Snap the end onto the stored grasping configuration (it is within the 1e-9 goal
-  // threshold; reporting the analytic values keeps the grasp exact).
+  // Report the ends exactly: the first state is the scene's start and the last a stored
+  // grasping configuration, up to the rounding of the state space's scaled coordinates.
+  result.path.front() = problem.scene().start;
   const ob::State* last = path.getState(path.getStateCount() - 1);
   const size_t goal_index = problem.goal()->nearestGoal(last);
   const auto& entry = problem.goal()->entries()[goal_index];

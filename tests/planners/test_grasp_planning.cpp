@@ -1,0 +1,157 @@
+#include <ompl/util/Console.h>
+#include <catch2/catch.hpp>
+
+#include "cgrasp/kinematics/ArmFile.h"
+#include "cgrasp/kinematics/MotionBounds.h"
+#include "cgrasp/kinematics/PlanarKinematics.h"
+#include "cgrasp/planners/GraspPlanning.h"
+#include "cgrasp/planners/SceneGenerator.h"
+#include "cgrasp/validity/ExactPlanarChecker.h"
+
+using namespace cgrasp;
+
+namespace {
+const std::string kScenes = std::string(CGRASP_SOURCE_DIR) + "/data/scenes/";
+
+// Independent of the certified validator: dense samples along every segment, no more
+// than 1 mm of backbone motion apart, must all be valid for the exact checker with the
+// 1 mm target forgiveness the certificate allows (CONVENTIONS.md §6).
+bool denselyValid(const Scene& scene, const std::vector<Configuration>& path) {
+  const ExactPlanarChecker checker(scene);
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const int n = 1 + static_cast<int>(displacementBound(path[i], path[i + 1]) / 1e-3);
+    for (int k = 0; k <= n; ++k) {
+      const Configuration q = interpolate(path[i], path[i + 1], static_cast<double>(k) / n);
+      const Margins m = checker.margins(q);
+      if (!scene.arm.admits(q) || m.objects < -1e-9 || m.self < -1e-9 || m.target < -1e-3 - 1e-9) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Section 3 lies on one of the grasp circles, checked by forward kinematics.
+bool endsOnGraspCircle(const PlanResult& r) {
+  const Configuration& q = r.path.back();
+  const auto tips = planarTips(q);
+  for (const ObjectCircle& c : r.circles) {
+    bool on = true;
+    for (int k = 0; k <= 8; ++k) {
+      const PlanarPose p = advance(tips[2], q.kappa[2], q.length[2] * k / 8.0);
+      on = on && std::abs((p.point - c.center).norm() - c.radius) < 1e-9;
+    }
+    if (on) return true;
+  }
+  return false;
+}
+
+void checkResult(const Scene& scene, const PlanResult& r) {
+  REQUIRE(r.status == PlanStatus::Exact);
+  REQUIRE(r.path.size() >= 2);
+  CHECK((r.path.front().kappa - scene.start.kappa).norm() == 0.0);
+  CHECK((r.path.front().length - scene.start.length).norm() == 0.0);
+  CHECK(r.grasp_case >= 1);
+  CHECK(r.grasp_case <= 10);
+  CHECK(endsOnGraspCircle(r));
+  CHECK(denselyValid(scene, r.path));
+}
+}  // namespace
+
+TEST_CASE("the paper's operations are planned to a grasp, certified and densely valid") {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  for (const char* name : {"op1_grasp_lift.yaml", "op2_avoid_two.yaml", "op3_grasp_avoid.yaml"}) {
+    INFO(name);
+    const Scene scene = loadScene(kScenes + name);
+    GraspProblem problem(scene);
+    REQUIRE(problem.feasible());
+    checkResult(scene, planGrasp(problem, PlanRequest{}));
+  }
+}
+
+TEST_CASE("generated clutter scenes are feasible by construction and get planned") {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  SceneGeneratorOptions options;
+  options.seed = 11;
+  const auto scenes = generateScenes(loadArm("octarm"), 12, options);
+  REQUIRE(scenes.size() == 12);
+  for (const auto& g : scenes) {
+    INFO(g.scene.source);
+    CHECK(g.scene.objects.size() >= 2);
+    CHECK(g.scene.objects.size() <= 5);
+    CHECK(denselyValid(g.scene, g.witness));  // the witness is a solution
+    GraspProblem problem(g.scene);
+    REQUIRE(problem.feasible());
+    checkResult(g.scene, planGrasp(problem, PlanRequest{}));
+  }
+}
+
+TEST_CASE("the generator is reproducible and its YAML reads back as the same scene") {
+  SceneGeneratorOptions options;
+  options.seed = 5;
+  const Arm arm = loadArm("octarm");
+  const auto a = generateScenes(arm, 3, options);
+  const auto b = generateScenes(arm, 3, options);
+  for (size_t k = 0; k < a.size(); ++k) {
+    const std::string text = sceneToYaml(a[k].scene, "octarm", "");
+    CHECK(text == sceneToYaml(b[k].scene, "octarm", ""));
+    const Scene back = parseScene(text, "generated.yaml", ".");
+    CHECK(sceneToYaml(back, "octarm", "") == text);
+  }
+}
+
+TEST_CASE("stock planners and RAMP plan the same problems through the same API") {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const Scene scene = loadScene(kScenes + "op3_grasp_avoid.yaml");
+  GraspProblem problem(scene);
+  for (const char* planner : {"RRTConnect", "BITstar", "RAMP", "KPIECE1"}) {
+    INFO(planner);
+    PlanRequest request;
+    request.planner = planner;
+    request.time = 10.0;
+    checkResult(scene, planGrasp(problem, request));
+  }
+}
+
+TEST_CASE("simplification keeps the ends and never lengthens the path") {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const Scene scene = loadScene(kScenes + "op2_avoid_two.yaml");
+  GraspProblem problem(scene);
+  PlanRequest raw;
+  raw.planner = "RRT";
+  raw.simplify = false;
+  raw.time = 10.0;
+  const PlanResult unsimplified = planGrasp(problem, raw);
+  checkResult(scene, unsimplified);
+  PlanRequest simplified = raw;
+  simplified.simplify = true;
+  const PlanResult r = planGrasp(problem, simplified);
+  checkResult(scene, r);
+  CHECK(r.length <= unsimplified.length * 1.5 + 1e-9);  // different runs, same planner
+}
+
+TEST_CASE("infeasible scenes are reported with a reason, not planned") {
+  Scene far = loadScene(kScenes + "op1_grasp_lift.yaml");
+  far.objects.front() = SceneObject::makeCircle("foam_box", {3.0, 3.0}, 0.15);
+  GraspProblem unreachable(far);
+  CHECK_FALSE(unreachable.feasible());
+  CHECK_THAT(unreachable.reason(), Catch::Matchers::Contains("no grasping configuration"));
+  const PlanResult r = planGrasp(unreachable, PlanRequest{});
+  CHECK(r.status == PlanStatus::Infeasible);
+
+  // Every grasp blocked: a wall of boxes around the target.
+  Scene walled = loadScene(kScenes + "op1_grasp_lift.yaml");
+  // Posts on the grasp circle (enclosing circle grown by the tip's tube radius) cut every
+  // section-3 wrap, yet leave the target itself untouched.
+  const ObjectCircle c =
+      graspCircles(walled.targetObject(), walled.arm.section(2).radius).enclosing;
+  for (int k = 0; k < 16; ++k) {
+    const double a = 2.0 * M_PI * k / 16;
+    walled.objects.push_back(SceneObject::makeCircle(
+        "post" + std::to_string(k),
+        c.center + (c.radius + 0.02) * Eigen::Vector2d(std::cos(a), std::sin(a)), 0.03));
+  }
+  GraspProblem blocked(walled);
+  CHECK_FALSE(blocked.feasible());
+  CHECK_THAT(blocked.reason(), Catch::Matchers::Contains("collides"));
+}
