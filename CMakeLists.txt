@@ -67,6 +67,7 @@ install(TARGETS cgrasp_cgrasp EXPORT cgraspTargets)
 add_subdirectory(apps)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+  add_subdirectory(docs/examples)
 endif()
 
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cgrasp)
