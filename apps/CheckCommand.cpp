@@ -24,72 +24,9 @@ struct CheckOptions {
   bool json = false;
 };
 
-std::vector<double> numberList(const nlohmann::json& j, const std::string& where, int expected) {
-  if (!j.is_array()) throw InputError(where + ": expected a list of numbers");
-  if (static_cast<int>(j.size()) != expected) {
-    throw InputError(where + ": expected " + std::to_string(expected) +
-                     " values (one per section), got " + std::to_string(j.size()));
-  }
-  std::vector<double> out;
-  for (size_t i = 0; i < j.size(); ++i) {
-    if (!j[i].is_number()) {
-      throw InputError(where + "[" + std::to_string(i) + "]: expected a number, got " +
-                       j[i].dump());
-    }
-    const double v = j[i].get<double>();
-    if (!std::isfinite(v)) {
-      throw InputError(where + "[" + std::to_string(i) + "]: expected a finite number");
-    }
-    out.push_back(v);
-  }
-  return out;
-}
-
-std::vector<Configuration> readConfigs(const std::string& path, const Arm& arm) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open configurations file");
-  std::stringstream text;
-  text << in.rdbuf();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    throw InputError(path + ": malformed JSON: " + what);
-  }
-  if (!j.is_array()) {
-    throw InputError(path + ": expected a list of {\"kappa\": [...], \"length\": [...]}");
-  }
-  std::vector<Configuration> out;
-  for (size_t k = 0; k < j.size(); ++k) {
-    const std::string where = path + ": [" + std::to_string(k) + "]";
-    const nlohmann::json& e = j[k];
-    if (!e.is_object())
-      throw InputError(where + ": expected {\"kappa\": [...], \"length\": [...]}");
-    for (const auto& item : e.items()) {
-      if (item.key() != "kappa" && item.key() != "length") {
-        throw InputError(where + "." + item.key() + ": unknown key");
-      }
-    }
-    if (!e.contains("kappa")) throw InputError(where + ".kappa: missing");
-    if (!e.contains("length")) throw InputError(where + ".length: missing");
-    const int n = arm.sectionCount();
-    const std::vector<double> kappa = numberList(e["kappa"], where + ".kappa", n);
-    const std::vector<double> length = numberList(e["length"], where + ".length", n);
-    Configuration q(n);
-    for (int i = 0; i < n; ++i) {
-      q.kappa[i] = kappa[static_cast<size_t>(i)];
-      q.length[i] = length[static_cast<size_t>(i)];
-    }
-    out.push_back(q);
-  }
-  return out;
-}
-
 int runCheck(const CheckOptions& o) {
   const Scene scene = loadScene(o.scene);
-  const std::vector<Configuration> configs = readConfigs(o.configs, scene.arm);
+  const std::vector<Configuration> configs = readConfigurations(o.configs, scene.arm);
   std::unique_ptr<CollisionChecker> checker;
   if (o.checker == "exact") {
     checker = std::make_unique<ExactPlanarChecker>(scene);

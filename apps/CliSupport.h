@@ -37,6 +37,10 @@ Configuration configurationFromOptions(const Arm& arm, const std::vector<double>
 
 nlohmann::json toJson(const Eigen::Vector2d& p);
 
+/// Configurations from a JSON file: a list of {"kappa": [...], "length": [...]}, or the
+/// output of `cgrasp plan --json` (its "path"). Throws InputError naming file and entry.
+std::vector<Configuration> readConfigurations(const std::string& path, const Arm& arm);
+
 /// Adds one subcommand to the app; `*result` receives its exit code when it runs.
 using CommandAdder = void (*)(CLI::App& app, int* result);
 
