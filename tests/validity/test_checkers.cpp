@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <thread>
 
@@ -222,4 +223,52 @@ TEST_CASE("the same verdicts from two threads as from one") {
     REQUIRE(a == single);
     REQUIRE(b == single);
   }
+}
+
+TEST_CASE("capped margins are the margins below the caps and at least the caps above them") {
+  // min(true, cap) semantics: below its cap a component is the exact (uncapped) margin; at
+  // or above it, any value >= the cap. Caps straddle the margins, down to negative ones
+  // (sign questions) and 0, and up to infinity (no cap).
+  std::mt19937 rng(44);
+  long below = 0, above = 0, negative_caps = 0;
+  for (int s = 0; s < 40; ++s) {
+    const Scene scene = test::randomScene(rng);
+    const ExactPlanarChecker exact(scene);
+    for (int k = 0; k < 500; ++k) {
+      const Configuration q = test::randomConfiguration(scene.arm, rng);
+      const Margins m = exact.margins(q);
+      auto pick = [&](double value) {
+        switch (rng() % 6) {
+          case 0:
+            return 0.0;
+          case 1:
+            return std::numeric_limits<double>::infinity();
+          case 2:
+            return value;  // exactly at the margin
+          default:
+            return value + test::uniform(rng, -0.3, 0.3);
+        }
+      };
+      const Margins cap{pick(m.objects), pick(m.target), pick(m.self)};
+      const Margins c = exact.cappedMargins(q, cap);
+      const double truth[3] = {m.objects, m.target, m.self};
+      const double caps[3] = {cap.objects, cap.target, cap.self};
+      const double got[3] = {c.objects, c.target, c.self};
+      for (int j = 0; j < 3; ++j) {
+        INFO("scene " << s << " configuration " << k << " component " << j << ": true " << truth[j]
+                      << ", cap " << caps[j] << ", capped " << got[j]);
+        if (caps[j] < 0.0) ++negative_caps;
+        if (truth[j] < caps[j]) {
+          ++below;
+          REQUIRE(std::abs(got[j] - truth[j]) <= 1e-12);
+        } else {
+          ++above;
+          REQUIRE(got[j] >= caps[j]);
+        }
+      }
+    }
+  }
+  REQUIRE(below > 10000);
+  REQUIRE(above > 10000);
+  REQUIRE(negative_caps > 1000);
 }

@@ -9,6 +9,7 @@
 #include "cgrasp/kinematics/MotionBounds.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
 #include "cgrasp/validity/CertifiedMotionValidator.h"
+#include "cgrasp/validity/CountingChecker.h"
 #include "cgrasp/validity/ExactPlanarChecker.h"
 #include "cgrasp/validity/FclChecker.h"
 #include "cgrasp/validity/StateValidity.h"
@@ -82,7 +83,114 @@ Scene thinObstacleScene(const Eigen::Vector2d& where, double radius,
   return scene;
 }
 
+/// The certification as first written: full margins at every step, the step from the
+/// remaining motion's bound, no caps and no look-ahead. The reference the faster one must
+/// agree with.
+MotionCertificate referenceCertify(const CollisionChecker& checker, const Configuration& a,
+                                   const Configuration& b, const CertifiedMotionOptions& o) {
+  MotionCertificate cert;
+  cert.checks = 1;
+  if (!checker.isValid(b) || !checker.withinLimits(a)) return cert;
+  if (!(displacementBound(a, b) > 0.0)) {
+    cert.valid = true;
+    cert.last_valid = 1.0;
+    return cert;
+  }
+  const double f = o.target_forgiveness;
+  for (double t = 0.0; cert.checks < o.max_checks;) {
+    const Configuration q = interpolate(a, b, t);
+    const Margins m = checker.margins(q);
+    ++cert.checks;
+    if (m.objects >= -kContactTolerance && m.target >= -kContactTolerance &&
+        m.self >= -kContactTolerance) {
+      cert.last_valid = t;
+    }
+    const double c = std::min({m.objects, m.target + f, 0.5 * m.self});
+    if (!(c >= o.min_margin)) return cert;
+    const double rest = displacementBound(q, b);
+    if (!(rest > 0.0) || c >= rest) break;
+    t += (1.0 - t) * c / rest;
+    if (t >= 1.0) break;
+  }
+  if (cert.checks >= o.max_checks) return cert;
+  cert.valid = true;
+  cert.last_valid = 1.0;
+  return cert;
+}
+
 }  // namespace
+
+TEST_CASE("the fast certification agrees with the reference one, and its motions are clear") {
+  // Random scenes and motions of every length, the approach to touching states included
+  // (motions that end where a motion first meets the target). Verdicts must be the same;
+  // last_valid may be earlier (a look-ahead state proved the motion invalid) but its state
+  // is strictly valid; valid motions are densely collision-free; and the faster one never
+  // evaluates more configurations in total.
+  std::mt19937 rng(36);
+  long fast_checks = 0, reference_checks = 0, counted = 0;
+  int valid = 0, invalid = 0, touching = 0;
+  for (int s = 0; s < 40; ++s) {
+    const Scene scene = test::randomScene(rng);
+    auto exact = std::make_shared<ExactPlanarChecker>(scene);
+    auto counting = std::make_shared<CountingChecker>(exact);
+    const Setup setup(counting);
+    const CertifiedMotionOptions& o = setup.certified->options();
+    for (int k = 0; k < 40; ++k) {
+      const Configuration a = test::randomConfiguration(scene.arm, rng);
+      if (!exact->isValid(a)) continue;
+      // Odd motions: short to long; even ones: long, cut where they first meet the target.
+      Configuration b = nearby(scene.arm, a, k % 2 == 0 ? 0.6 : k % 3 == 0 ? 0.2 : 0.03, rng);
+      if (k % 2 == 0) {
+        // Cut the motion where it first meets the target, when it does: a touching end.
+        double lo = 0.0, hi = -1.0;
+        for (int j = 1; j <= 200 && hi < 0.0; ++j) {
+          const Margins m = exact->margins(interpolate(a, b, j / 200.0));
+          if (m.objects < 0.0 || m.self < 0.0) break;
+          if (m.target < 0.0)
+            hi = j / 200.0;
+          else
+            lo = j / 200.0;
+        }
+        if (hi > 0.0) {
+          for (int it = 0; it < 60; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (exact->margins(interpolate(a, b, mid)).target >= 0.0 ? lo : hi) = mid;
+          }
+          b = interpolate(a, b, lo);
+          ++touching;
+        }
+      }
+      const MotionCertificate ref = referenceCertify(*exact, a, b, o);
+      counting->reset();
+      const MotionCertificate cert = setup.certified->certify(a, b);
+      INFO("scene " << s << " motion " << k << ": reference " << ref.valid << " after "
+                    << ref.checks << " checks, fast " << cert.valid << " after " << cert.checks);
+      REQUIRE(cert.valid == ref.valid);
+      REQUIRE(static_cast<long>(counting->count()) <= cert.checks);
+      counted += static_cast<long>(counting->count());
+      fast_checks += cert.checks;
+      reference_checks += ref.checks;
+      if (!cert.valid) {
+        ++invalid;
+        REQUIRE(cert.last_valid <= ref.last_valid);
+        REQUIRE(exact->isValid(interpolate(a, b, cert.last_valid)));
+        continue;
+      }
+      ++valid;
+      REQUIRE(cert.last_valid == 1.0);
+      const Margins worst = sampledWorst(*exact, a, b, 400);
+      REQUIRE(worst.objects >= -kContactTolerance);
+      REQUIRE(worst.self >= -kContactTolerance);
+      REQUIRE(worst.target >= -o.target_forgiveness - kContactTolerance);
+    }
+  }
+  INFO("checks: fast " << fast_checks << ", reference " << reference_checks);
+  REQUIRE(valid > 200);
+  REQUIRE(invalid > 100);
+  REQUIRE(touching > 30);
+  REQUIRE(counted > 0);
+  REQUIRE(fast_checks <= reference_checks);
+}
 
 TEST_CASE("certified motions are collision-free under dense sampling") {
   std::mt19937 rng(31);

@@ -37,17 +37,30 @@ MotionCertificate CertifiedMotionValidator::certify(const Configuration& a,
   cert.checks = 1;
   if (!checker.isValid(b)) return cert;
   if (!checker.withinLimits(a)) return cert;
-  const double total = displacementBound(a, b);
-  if (!(total > 0.0)) {
+  auto accept = [&cert] {
     cert.valid = true;
     cert.last_valid = 1.0;
     return cert;
-  }
+  };
   const double f = options_.target_forgiveness;
-  double t = 0.0;
+  // A state ahead is proved invalid when an object or self margin is negative or the target
+  // is pressed deeper than the forgiveness: no certificate can pass it.
+  const Margins sign_caps{0.0, -f, 0.0};
+  double t = 0.0, prev_t = 0.0, prev_c = 0.0;
   while (cert.checks < options_.max_checks) {
     const Configuration q = interpolate(a, b, t);
-    const Margins m = checker.margins(q);
+    // The rest of the motion, q(t) -> b, is itself a linear interpolation whose bound is
+    // at most (1 - t) times the whole one (its endpoint values are dominated), and it
+    // scales linearly in its own parameter: the step uses it rather than the whole one.
+    const double rest = displacementBound(q, b);
+    if (!(rest > 0.0)) return accept();  // q(t) is b, which is valid
+    // Margins at or above these caps certify the whole rest at once (c >= rest below):
+    // the checker need not compute them exactly. The caps are at least min_margin too, so
+    // that the test against it reads the same as on uncapped margins.
+    const double enough = std::max(rest, options_.min_margin);
+    double target_cap = std::max(0.0, enough - f);
+    while (target_cap + f < enough) target_cap = std::nextafter(target_cap, enough);  // rounding
+    const Margins m = checker.cappedMargins(q, Margins{enough, target_cap, 2.0 * enough});
     ++cert.checks;
     if (m.objects >= -kContactTolerance && m.target >= -kContactTolerance &&
         m.self >= -kContactTolerance) {
@@ -55,21 +68,28 @@ MotionCertificate CertifiedMotionValidator::certify(const Configuration& a,
     }
     const double c = std::min({m.objects, m.target + f, 0.5 * m.self});
     if (!(c >= options_.min_margin)) return cert;
-    // The rest of the motion, q(t) -> b, is itself a linear interpolation whose bound is
-    // at most (1 - t) times the whole one (its endpoint values are dominated), and it
-    // scales linearly in its own parameter: the step may use it instead of `total`.
-    const double rest = displacementBound(q, b);
-    if (!(rest > 0.0) || c >= rest) {
-      cert.valid = true;
-      cert.last_valid = 1.0;
-      return cert;
+    if (c >= rest) return accept();
+    const double dt = (1.0 - t) * c / rest;
+    // Approaching a contact, the certified steps shrink geometrically (each one by the
+    // ratio of the true closing speed to the bound). One boolean check where the last two
+    // margins extrapolate to below zero usually finds the contact for a fraction of the
+    // price of the margins down to min_margin; a miss costs one cheap check.
+    if (t > 0.0 && c < prev_c && cert.checks + 2 <= options_.max_checks) {
+      const double ahead = t + 1.5 * c * (t - prev_t) / (prev_c - c);
+      if (ahead > t + dt && ahead < 1.0) {
+        const Configuration p = interpolate(a, b, ahead);
+        ++cert.checks;
+        if (checker.collides(p)) {
+          ++cert.checks;
+          const Margins mp = checker.cappedMargins(p, sign_caps);
+          if (mp.objects < 0.0 || mp.target < -f || mp.self < 0.0) return cert;
+        }
+      }
     }
-    t += (1.0 - t) * c / rest;
-    if (t >= 1.0) {
-      cert.valid = true;
-      cert.last_valid = 1.0;
-      return cert;
-    }
+    prev_t = t;
+    prev_c = c;
+    t += dt;
+    if (t >= 1.0) return accept();
   }
   return cert;
 }

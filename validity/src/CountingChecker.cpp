@@ -15,6 +15,11 @@ Margins CountingChecker::margins(const Configuration& q) const {
   return inner_->margins(q);
 }
 
+Margins CountingChecker::cappedMargins(const Configuration& q, const Margins& cap) const {
+  count_.fetch_add(1, std::memory_order_relaxed);
+  return inner_->cappedMargins(q, cap);
+}
+
 void CountingChecker::evaluate(const Configuration& q, Evaluation* out) const {
   count_.fetch_add(1, std::memory_order_relaxed);
   inner_->evaluate(q, out);

@@ -419,17 +419,27 @@ bool ExactPlanarChecker::collides(const Configuration& q) const {
 }
 
 Margins ExactPlanarChecker::margins(const Configuration& q) const {
+  return cappedMargins(q, Margins{kInf, kInf, kInf});
+}
+
+Margins ExactPlanarChecker::cappedMargins(const Configuration& q, const Margins& cap) const {
   const int n = q.sections();
   SectionGeometry g[kMaxSections];
   sectionGeometry(q, g);
-  Margins m{kInf, kInf, kInf};
+  // Each component starts at its cap and only ever decreases to an exact distance below
+  // it: every skip below compares a lower bound (box distance) with the current value.
+  Margins m = cap;
   for (size_t k = 0; k < objects_.size(); ++k) {
     const Object& o = objects_[k];
     double& best = static_cast<int>(k) == target_ ? m.target : m.objects;
     for (int i = 0; i < n; ++i) {
       const double need = required(static_cast<int>(k), i);
       if (g[i].box.distance(o.box) - need >= best) continue;
-      best = std::min(best, objectDistance(g[i], o, best + need) - need);
+      // At or beyond the cutoff the value is only known to be that far: keep `best` then,
+      // rather than rounding cutoff - need back below it.
+      const double cutoff = best + need;
+      const double d = objectDistance(g[i], o, cutoff);
+      if (d < cutoff) best = std::min(best, d - need);
     }
   }
   for (int i = 0; i < n; ++i) {

@@ -20,9 +20,38 @@
 /// check as invalid, which is conservative; so does exceeding `max_checks`.
 /// Limits are convex (box ranges and convex coupled polygons), so endpoints inside the
 /// limits keep the whole segment inside. The end state is checked with the strict rules.
-/// Each step uses the bound of the remaining motion q(t) -> b, which is at most (1 - t)
-/// times the whole one. The two-argument checkMotion first tests a few evenly spaced
-/// states for validity: one invalid state rejects the motion without certification.
+///
+/// The bound of the remaining motion. Each step uses R = displacementBound(q(t), b) of the
+/// rest q(t) -> b (itself a linear interpolation, dominated as above, so R <= (1 - t) D),
+/// and steps t += (1 - t) c / R: the rest is traversed at a bound of R / (1 - t) per unit
+/// of t. When c >= R the whole rest is certified and the motion is valid.
+///
+/// Capped margins. A margin only enters the step through c, and c >= R ends the check, so
+/// the checker is asked for min(true margin, cap) per component with caps E (objects),
+/// max(0, E - f) (target, rounded up so that cap + f >= E) and 2 E (self), where
+/// E = max(R, min_margin) (CollisionChecker::cappedMargins). A component at or above its
+/// cap may be reported as any value >= the cap, which still gives c >= R and c >=
+/// min_margin; one below its cap is exact, so whenever c < E it is the uncapped c. Caps are
+/// >= 0, so the strict-validity test of a state (each component >= -1e-9) reads the same.
+/// The steps and verdicts are therefore those of the uncapped certification; only
+/// distances that cannot matter are skipped (objects and section pairs whose boxes are
+/// already further apart than the cap, polygon edges beyond it).
+///
+/// Look-ahead. Approaching a contact, the steps shrink geometrically (by the ratio of the
+/// true closing speed to the bound each time) down to `min_margin`. Where the last two
+/// margins extrapolate linearly to zero (1.5 times as far, before b and beyond the next
+/// step), one state is tested with `collides` and, if it collides, classified with margins
+/// capped at 0, -f and 0: an object or self margin below 0, or a target press deeper than
+/// f, is a state no certificate can pass (a certified interval keeps m_obj >= 0,
+/// m_self >= 0, m_tgt >= -f), so the motion is invalid, as the stepping would have found;
+/// the verdict is the same, only reached sooner. last_valid then stays at the last
+/// certified state (a smaller, still strictly valid and certified-reachable fraction).
+/// Anything else from the look-ahead is ignored: it never lengthens a step.
+///
+/// `checks` counts every configuration evaluated (the end state, each margins query, each
+/// look-ahead test and its classification). The two-argument checkMotion first tests a few
+/// evenly spaced states for validity: one invalid state rejects the motion without
+/// certification.
 #pragma once
 
 #include <ompl/base/MotionValidator.h>

@@ -66,6 +66,15 @@ class CollisionChecker {
   virtual bool collides(const Configuration& q) const = 0;
   /// Lower bounds on the object and self margins (exact for the exact checker).
   virtual Margins margins(const Configuration& q) const = 0;
+  /// The margins up to per-component caps: each component is what `margins` reports when
+  /// that is below its cap, and otherwise any value >= the cap (the cap itself, or the
+  /// uncapped value). A sign question ("is the object margin negative?") is answered
+  /// exactly with a cap of 0. Checkers skip the distances the caps make irrelevant; the
+  /// default is the uncapped query.
+  virtual Margins cappedMargins(const Configuration& q, const Margins& cap) const {
+    static_cast<void>(cap);
+    return margins(q);
+  }
   /// Everything at once: validity, clearance and the hit list.
   virtual void evaluate(const Configuration& q, Evaluation* out) const = 0;
   /// How much deeper than `squeeze` this checker may let the tube press into the target

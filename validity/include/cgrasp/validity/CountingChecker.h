@@ -16,11 +16,13 @@ class CountingChecker : public CollisionChecker {
 
   bool collides(const Configuration& q) const override;
   Margins margins(const Configuration& q) const override;
+  Margins cappedMargins(const Configuration& q, const Margins& cap) const override;
   void evaluate(const Configuration& q, Evaluation* out) const override;
   double targetForgiveness() const override { return inner_->targetForgiveness(); }
   std::string name() const override { return inner_->name(); }
 
-  /// Queries since construction or the last reset (collides, margins and evaluate).
+  /// Queries since construction or the last reset (collides, margins, capped margins and
+  /// evaluate).
   std::uint64_t count() const { return count_.load(std::memory_order_relaxed); }
   void reset() { count_.store(0, std::memory_order_relaxed); }
 

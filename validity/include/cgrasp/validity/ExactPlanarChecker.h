@@ -21,6 +21,9 @@ class ExactPlanarChecker : public CollisionChecker {
 
   bool collides(const Configuration& q) const override;
   Margins margins(const Configuration& q) const override;
+  /// Exact below the caps; an object whose box (or a section pair whose boxes) is already
+  /// further than its cap is not looked at, and a polygon's edges stop at the cap.
+  Margins cappedMargins(const Configuration& q, const Margins& cap) const override;
   void evaluate(const Configuration& q, Evaluation* out) const override;
   std::string name() const override { return "exact"; }
 
