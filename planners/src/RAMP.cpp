@@ -185,7 +185,11 @@ void RAMP::generation() {
   auto insertNear = [&](size_t after) {
     ob::State* mid = si_->allocState();
     si_->getStateSpace()->interpolate(child.knots[after], child.knots[after + 1], 0.5, mid);
-    const double d = 0.5 * si_->distance(child.knots[after], child.knots[after + 1]);
+    // Half the insertions explore: a knot anywhere within the whole space's extent, as
+    // the original's random knots are; the other half refine near the segment.
+    const double d = rng_.uniform01() < 0.5
+                         ? si_->getMaximumExtent()
+                         : 0.5 * si_->distance(child.knots[after], child.knots[after + 1]);
     ob::State* knot = sampleKnotNear(mid, std::max(d, 1e-3 * si_->getMaximumExtent()));
     si_->freeState(mid);
     child.knots.insert(child.knots.begin() + static_cast<long>(after) + 1, knot);
