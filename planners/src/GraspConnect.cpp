@@ -63,12 +63,10 @@ void GraspConnect::collectGoals(const ob::State* start) {
   const unsigned int n = std::min(goal->maxSampleCount(), kMaxGoalSamples);
   for (unsigned int i = 0; i < n; ++i) {
     ob::State* g = si_->allocState();
+    // No validity check here: every motion check starts with its end state, so an
+    // invalid goal costs no more than it would up front.
     goal->sampleGoal(g);
-    if (si_->isValid(g)) {
-      goals_.push_back({g, si_->distance(start, g)});
-    } else {
-      si_->freeState(g);
-    }
+    goals_.push_back({g, si_->distance(start, g)});
   }
   std::sort(goals_.begin(), goals_.end(),
             [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
