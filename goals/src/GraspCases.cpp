@@ -443,6 +443,157 @@ void solveTangentCases(const std::shared_ptr<const Arm>& arm, const ObjectCircle
       }
     }
   }
+  // Adaptive refinement for the cases no grid point satisfies: a feasible set smaller than a
+  // cell (typically a corner of section 2's ranges, kappa2 near its max with s2 near its min)
+  // hides between corners whose hulls only just reach the ranges. Every cell that could hold
+  // such points is split into quadrants, breadth first, down to `refine_depth` levels or until
+  // `refine_budget` evaluations are spent; the cells left standing replace that case's grid
+  // cells (they are disjoint, so rejection sampling stays uniform in (kappa1, s1)).
+  unsigned needy = 0;
+  for (int c = 0; c < 4; ++c) {
+    if (stats[c].feasible == 0) needy |= 1u << c;
+  }
+  std::vector<TangentFamily::Corner> refined_corners[4];
+  if (needy != 0u && o.refine_depth > 0) {
+    // The cases a box may hold, from the hulls of kappa2 and s2 at its corners, each widened
+    // by `grow` times its spread (a smooth map deviates from the corners' hull by a fraction
+    // of their spread, so the margin stays conservative as boxes shrink). Corners that
+    // disagree on the case bound every case by the hull of all classified corners.
+    auto candidates = [&](const Eval14* const* pts, double grow) {
+      double k_lo[5], k_hi[5], s_lo[5], s_hi[5];
+      std::fill(k_lo, k_lo + 5, kInf);
+      std::fill(k_hi, k_hi + 5, -kInf);
+      std::fill(s_lo, s_lo + 5, kInf);
+      std::fill(s_hi, s_hi + 5, -kInf);
+      unsigned present = 0;
+      bool mixed = false, off_circle = false;
+      for (int d = 0; d < 4; ++d) {
+        const Eval14& e = *pts[d];
+        mixed |= e.grasp_case != pts[0]->grasp_case;
+        if (e.status == Status::kInside) {
+          off_circle = true;
+          continue;
+        }
+        for (const size_t h : {static_cast<size_t>(e.grasp_case), size_t{0}}) {
+          k_lo[h] = std::min(k_lo[h], e.kappa2);
+          k_hi[h] = std::max(k_hi[h], e.kappa2);
+          s_lo[h] = std::min(s_lo[h], e.s2);
+          s_hi[h] = std::max(s_hi[h], e.s2);
+          if (h == 0) break;
+        }
+        present |= 1u << e.grasp_case;
+      }
+      auto meets = [grow](double lo, double hi, const Range& range) {
+        const double m = grow * (hi - lo);
+        return lo - m <= range.max && hi + m >= range.min;
+      };
+      // Next to the circle (section 1 ending inside it on some corner) kappa2 and s2 grow
+      // without bound, and the corners outside say nothing of the values in between.
+      if (off_circle && present != 0u) return needy;
+      unsigned mask = 0;
+      for (int c = 0; c < 4; ++c) {
+        if (!((needy >> c) & 1u)) continue;
+        const size_t h = mixed ? 0 : static_cast<size_t>(c + 1);
+        if (!mixed && !((present >> (c + 1)) & 1u)) continue;
+        if (!(k_lo[h] <= k_hi[h])) continue;
+        if (!meets(k_lo[h], k_hi[h], sec2.kappa) || !meets(s_lo[h], s_hi[h], sec2.length)) continue;
+        mask |= 1u << c;
+      }
+      return mask;
+    };
+    struct Box {
+      int sheet, level;
+      unsigned mask;
+      double k_lo, s_lo, dk, ds;
+      Eval14 corner[4];  // (k_lo, s_lo), (k_lo, s_hi), (k_hi, s_lo), (k_hi, s_hi)
+    };
+    std::vector<Box> boxes;
+    for (int sheet = 0; sheet < 2; ++sheet) {
+      if (!sheet_problem[sheet].empty()) continue;
+      for (int i = 0; i < g; ++i) {
+        for (int j = 0; j < g; ++j) {
+          Box b;
+          b.sheet = sheet;
+          b.level = 0;
+          b.k_lo = sec1.kappa.min + dk * i;
+          b.s_lo = sec1.length.min + ds * j;
+          b.dk = dk;
+          b.ds = ds;
+          const Eval14* pts[4];
+          for (int d = 0; d < 4; ++d) {
+            b.corner[d] = full(sheet, i + d / 2, j + d % 2);
+            pts[d] = &b.corner[d];
+          }
+          b.mask = candidates(pts, o.refine_margin);
+          if (b.mask != 0u) boxes.push_back(b);
+        }
+      }
+    }
+    int budget = o.refine_budget;
+    unsigned open = needy;  // needy cases still without a feasible point
+    auto eval = [&](int sheet, double k1, double s1) {
+      --budget;
+      const Eval14 e = evaluate14(*arm, cir, k1, s1, sheet == 0 ? 1.0 : -1.0, o.tolerance);
+      if (e.status == Status::kOk && ((needy >> (e.grasp_case - 1)) & 1u)) {
+        refined_corners[e.grasp_case - 1].push_back({sheet, k1, s1});
+        open &= ~(1u << (e.grasp_case - 1));
+      }
+      return e;
+    };
+    std::vector<ParameterCell> leaves[4];
+    auto emit = [&](const Box& b) {
+      ParameterCell cell;
+      cell.sheet = b.sheet;
+      cell.lo = {b.k_lo, b.s_lo, s3[b.sheet].min};
+      cell.hi = {b.k_lo + b.dk, b.s_lo + b.ds, s3[b.sheet].max};
+      cell.weight =
+          std::max(b.dk, 1e-300) * std::max(b.ds, 1e-300) * std::max(s3[b.sheet].width(), 1e-300);
+      for (int c = 0; c < 4; ++c) {
+        if ((b.mask >> c) & 1u) leaves[c].push_back(cell);
+      }
+    };
+    // Breadth first, so a spent budget leaves every region refined to a similar depth.
+    for (size_t next = 0; next < boxes.size(); ++next) {
+      const Box b = boxes[next];
+      if (b.level >= o.refine_depth || budget < 5 || (b.mask & open) == 0u) {
+        emit(b);
+        continue;
+      }
+      // The 3x3 points of the box: its corners, edge midpoints and centre.
+      const double hk = 0.5 * b.dk, hs = 0.5 * b.ds;
+      Eval14 p[3][3];
+      p[0][0] = b.corner[0];
+      p[0][2] = b.corner[1];
+      p[2][0] = b.corner[2];
+      p[2][2] = b.corner[3];
+      p[0][1] = eval(b.sheet, b.k_lo, b.s_lo + hs);
+      p[1][0] = eval(b.sheet, b.k_lo + hk, b.s_lo);
+      p[1][1] = eval(b.sheet, b.k_lo + hk, b.s_lo + hs);
+      p[1][2] = eval(b.sheet, b.k_lo + hk, b.s_lo + b.ds);
+      p[2][1] = eval(b.sheet, b.k_lo + b.dk, b.s_lo + hs);
+      for (int qi = 0; qi < 2; ++qi) {
+        for (int qj = 0; qj < 2; ++qj) {
+          Box q;
+          q.sheet = b.sheet;
+          q.level = b.level + 1;
+          q.k_lo = b.k_lo + hk * qi;
+          q.s_lo = b.s_lo + hs * qj;
+          q.dk = hk;
+          q.ds = hs;
+          const Eval14* pts[4];
+          for (int d = 0; d < 4; ++d) {
+            q.corner[d] = p[qi + d / 2][qj + d % 2];
+            pts[d] = &q.corner[d];
+          }
+          q.mask = candidates(pts, o.refine_margin) & b.mask;
+          if (q.mask != 0u) boxes.push_back(q);
+        }
+      }
+    }
+    for (int c = 0; c < 4; ++c) {
+      if ((needy >> c) & 1u) case_cells[c] = std::move(leaves[c]);
+    }
+  }
   // Feasible grid points, once every lazy evaluation is in.
   std::vector<TangentFamily::Corner> case_corners[4];
   for (int sheet = 0; sheet < 2; ++sheet) {
@@ -456,6 +607,10 @@ void solveTangentCases(const std::shared_ptr<const Arm>& arm, const ObjectCircle
         }
       }
     }
+  }
+  for (int c = 0; c < 4; ++c) {
+    case_corners[c].insert(case_corners[c].end(), refined_corners[c].begin(),
+                           refined_corners[c].end());
   }
   for (int c = 0; c < 4; ++c) {
     CaseReport report;

@@ -48,6 +48,13 @@ struct GraspOptions {
   double wrap = 1.0;         ///< a in (0, 2]: arm on the object circle >= a pi r
   int family_grid = 12;      ///< G: set-up grid of cases 1-4 is (G+1)^2 points of (kappa1, s1)
   double tolerance = 1e-12;  ///< slack of the range checks (Arm::admits)
+  /// Cases 1-4 that no grid point satisfies: levels of quadtree refinement of the cells
+  /// that could hold feasible points (0: none), the cap on its closed-form evaluations,
+  /// and the margin (fraction of the corners' spread) by which a cell's kappa2 and s2
+  /// hulls are widened before they are tested against section 2's ranges.
+  int refine_depth = 5;
+  int refine_budget = 4000;
+  double refine_margin = 1.0;
 };
 
 /// The outcome of one case for one set of object circles.
