@@ -24,8 +24,12 @@
 ///   case (or disagree on the case) and the hull of their kappa2 and s2 meets section
 ///   2's ranges. Sampling is uniform over the feasible set within the active cells (by
 ///   rejection); a case is feasible once a feasible point is found (a grid corner, or a
-///   search inside active cells). Features finer than a cell that the corner hulls do
-///   not reveal can be missed: raise GraspOptions::family_grid.
+///   search inside active cells). A case no grid point satisfies is refined: every cell
+///   whose corner hulls (widened by refine_margin of their spread), or a corner ending
+///   inside the circle, leave room for it is split into quadrants breadth first (up to
+///   refine_depth levels, refine_budget evaluations), and the cells left standing replace
+///   that case's grid cells. Features finer than that can still be missed: raise
+///   GraspOptions::family_grid or refine_depth.
 /// - Cases 5-6: kappa1 from the formula at the base (one per wrap direction), s2 and s3
 ///   free with s2 + s3 in [a pi r, 2 pi r]: each circle solution is a 2-D family over
 ///   (s2, s3); its representative takes the middle of the feasible s2, then of s3.
