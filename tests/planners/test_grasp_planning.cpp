@@ -1,3 +1,5 @@
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 #include <catch2/catch.hpp>
 
@@ -142,11 +144,25 @@ TEST_CASE("simplification keeps the ends and never lengthens the path") {
   raw.time = 10.0;
   const PlanResult unsimplified = planGrasp(problem, raw);
   checkResult(scene, unsimplified);
-  PlanRequest simplified = raw;
-  simplified.simplify = true;
-  const PlanResult r = planGrasp(problem, simplified);
-  checkResult(scene, r);
-  CHECK(r.length <= unsimplified.length * 1.5 + 1e-9);  // different runs, same planner
+  // Simplify that very path: same start, ends on a stored grasp, no longer, still valid.
+  const ompl::base::SpaceInformationPtr& si = problem.simpleSetup()->getSpaceInformation();
+  ompl::geometric::PathGeometric path(si);
+  ompl::base::ScopedState<> state(problem.space());
+  for (const Configuration& q : unsimplified.path) {
+    problem.space()->setConfiguration(state.get(), q);
+    path.append(state.get());
+  }
+  const SimplifyReport report = simplifyGraspPath(path, problem.goal().get());
+  CHECK(report.length_after <= report.length_before + 1e-12);
+  CHECK(report.length_after == Approx(path.length()));
+  std::vector<Configuration> simplified;
+  for (size_t i = 0; i < path.getStateCount(); ++i) {
+    simplified.push_back(problem.space()->configuration(path.getState(i)));
+  }
+  CHECK((simplified.front().kappa - scene.start.kappa).norm() < 1e-12);
+  CHECK(problem.goal()->isSatisfied(path.getState(path.getStateCount() - 1)));
+  CHECK(verifyGraspPath(problem, simplified));
+  CHECK(denselyValid(scene, simplified));
 }
 
 TEST_CASE("infeasible scenes are reported with a reason, not planned") {
