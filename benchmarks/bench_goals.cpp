@@ -46,6 +46,51 @@ static void BM_SolveOneCircle(benchmark::State& state) {
 }
 BENCHMARK(BM_SolveOneCircle)->Unit(benchmark::kMicrosecond);
 
+// The same over a spread of problems, so one easy circle does not stand for all: circles
+// wrapped by random OctArm configurations (section 3 on them, so some case is feasible),
+// and circles placed at random over the workspace (most cases infeasible, which the set-up
+// must prove). One solve per iteration, cycling through 256 circles.
+std::vector<ObjectCircle> forwardCircles() {
+  std::mt19937_64 rng(7);
+  auto draw = [&rng](const Range& r) {
+    return std::uniform_real_distribution<double>(r.min, r.max)(rng);
+  };
+  std::vector<ObjectCircle> out;
+  while (out.size() < 256) {
+    Configuration q({draw(arm().section(0).kappa), draw(arm().section(1).kappa), 0.0},
+                    {draw(arm().section(0).length), draw(arm().section(1).length), 0.45});
+    const double r = std::uniform_real_distribution<double>(0.13, 0.3)(rng);
+    q.kappa[2] = (out.size() % 2 == 0 ? 1.0 : -1.0) / r;
+    const auto tips = planarTips(q);
+    out.push_back({tips[2].point + normalAt(tips[2].heading) / q.kappa[2], r});
+  }
+  return out;
+}
+std::vector<ObjectCircle> workspaceCircles() {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<ObjectCircle> out;
+  for (int i = 0; i < 256; ++i)
+    out.push_back({Eigen::Vector2d(-0.8 + 1.6 * u(rng), 0.1 + 0.9 * u(rng)), 0.1 + 0.25 * u(rng)});
+  return out;
+}
+static void BM_SolveOneCircleForward(benchmark::State& state) {
+  const auto circles = forwardCircles();
+  const GraspOptions o = options();
+  size_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(solveGrasps(arm(), circles[i++ % circles.size()], o));
+}
+BENCHMARK(BM_SolveOneCircleForward)->Unit(benchmark::kMicrosecond);
+static void BM_SolveOneCircleWorkspace(benchmark::State& state) {
+  const auto circles = workspaceCircles();
+  const GraspOptions o = options();
+  size_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(solveGrasps(arm(), circles[i++ % circles.size()], o));
+}
+BENCHMARK(BM_SolveOneCircleWorkspace)->Unit(benchmark::kMicrosecond);
+
 // Cases 7-10 for a tangent pair (finite solutions).
 static void BM_SolveCirclePair(benchmark::State& state) {
   const Configuration q{{-1.0, 3.5, 6.0}, {0.35, 0.35, 0.45}};

@@ -147,10 +147,20 @@ struct Eval14 {
   Status status = Status::kInside;
   int grasp_case = 0;
   double kappa2 = 0.0, s2 = 0.0;
+  bool has_arc = false;  ///< s2 computed (always where kappa2 fits, or when asked for)
+};
+
+// Where section 1 of (kappa1, s1) ends and what section 2 does from there, kept for the
+// cell bounds: section 1's tip, its normal, w = c - p1, and section 2's turn delta
+// (the angle from n1 to section 2's end normal) and chord.
+struct Geometry14 {
+  Eigen::Vector2d p1 = Eigen::Vector2d::Zero(), n1 = Eigen::Vector2d::Zero();
+  Eigen::Vector2d w = Eigen::Vector2d::Zero(), m = Eigen::Vector2d::Zero();
+  double turn = 0.0, chord = 0.0;
 };
 
 Eval14 evaluate14(const Arm& arm, const ObjectCircle& cir, double k1, double s1, double sigma,
-                  double tol) {
+                  double tol, Geometry14* geo = nullptr, bool full = false) {
   Eval14 e;
   // Section 1's tip from one sincos: p1 = s1 (sinc(theta) T0 + cosc(theta) N0) with
   // T0 = (0, 1), N0 = (-1, 0), and its heading theta = kappa1 s1.
@@ -164,17 +174,33 @@ Eval14 evaluate14(const Arm& arm, const ObjectCircle& cir, double k1, double s1,
   p1.heading = theta;
   const Eigen::Vector2d t1(-sn, cs), n1(-cs, -sn);
   Eigen::Vector2d w;
+  if (geo != nullptr) {
+    geo->p1 = p1.point;
+    geo->n1 = n1;
+  }
   if (!tangentCurvature(p1.point, n1, cir.center, cir.radius, sigma, &e.kappa2, &w)) return e;
   const double k2 = e.kappa2, k3 = -sigma / cir.radius;
-  PlanarPose p2;
-  if (!completeArc(p1, t1, n1, w, k2, cir.center, cir.radius, sigma, &e.s2, &p2)) return e;
   const bool external12 = k1 * k2 <= 0.0, external23 = k2 * k3 <= 0.0;
-  e.status = Status::kNoCase;
-  if (!external12 && std::abs(k1) > std::abs(k2)) return e;  // C2 contains C1: no case
-  e.grasp_case = external12 ? (external23 ? 1 : 2) : (external23 ? 3 : 4);
+  const bool no_case = !external12 && std::abs(k1) > std::abs(k2);  // C2 contains C1
   const SectionSpec& sec2 = arm.section(1);
+  const bool kappa_ok = sec2.kappa.contains(k2, tol);
+  // Section 2's end (one atan2 and a square root) only where it can matter.
+  if (full || (!no_case && kappa_ok)) {
+    PlanarPose p2;
+    if (!completeArc(p1, t1, n1, w, k2, cir.center, cir.radius, sigma, &e.s2, &p2)) return e;
+    e.has_arc = true;
+    if (geo != nullptr) {
+      geo->w = w;
+      geo->m = n1 - k2 * w;
+      geo->turn = p2.heading - p1.heading;
+      geo->chord = (p2.point - p1.point).norm();
+    }
+  }
+  e.status = Status::kNoCase;
+  if (no_case) return e;
+  e.grasp_case = external12 ? (external23 ? 1 : 2) : (external23 ? 3 : 4);
   e.status = Status::kKappa2;
-  if (!sec2.kappa.contains(k2, tol)) return e;
+  if (!kappa_ok) return e;
   e.status = Status::kLength2;
   if (!sec2.length.contains(e.s2, tol)) return e;
   e.status = Status::kLimits;
@@ -183,22 +209,162 @@ Eval14 evaluate14(const Arm& arm, const ObjectCircle& cir, double k1, double s1,
   return e;
 }
 
-// The cheap part of evaluate14 for the set-up grid: kappa2 and the case only.
-// `n1` is section 1's normal at p1, passed in so the grid can walk p1 without trigonometry.
-Eval14 classify14(const Arm& arm, const Eigen::Vector2d& p1, const Eigen::Vector2d& n1, double k1,
-                  const ObjectCircle& cir, double sigma, double tol) {
-  Eval14 e;
-  const Eigen::Vector2d w = cir.center - p1;
-  const double power = w.squaredNorm() - cir.radius * cir.radius;
-  if (!(power > 1e-12 * cir.radius * cir.radius)) return e;
-  e.kappa2 = 2.0 * (w.dot(n1) + sigma * cir.radius) / power;
-  const double k2 = e.kappa2, k3 = -sigma / cir.radius;
-  const bool external12 = k1 * k2 <= 0.0, external23 = k2 * k3 <= 0.0;
-  e.status = Status::kNoCase;
-  if (!external12 && std::abs(k1) > std::abs(k2)) return e;
-  e.grasp_case = external12 ? (external23 ? 1 : 2) : (external23 ? 3 : 4);
-  e.status = arm.section(1).kappa.contains(k2, tol) ? Status::kLength2 : Status::kKappa2;
-  return e;
+// The cases (bit c - 1 for case c) that the sign pattern allows somewhere in a cell whose
+// kappa1 lies in [k1_lo, k1_hi] and kappa2 in [k2_lo, k2_hi]; kappa3 = k3 is fixed.
+// C1-C2 is external iff kappa1 kappa2 <= 0, internal needs 0 < kappa1/kappa2 and
+// |kappa1| <= |kappa2|; C2-C3 is external iff kappa2 kappa3 <= 0 (a straight section 2
+// is external to both).
+unsigned caseMask(double k1_lo, double k1_hi, double k2_lo, double k2_hi, double k3) {
+  unsigned mask = 0;
+  auto add = [&mask](bool external12, bool external23) {
+    mask |= 1u << (external12 ? (external23 ? 0 : 1) : (external23 ? 2 : 3));
+  };
+  if (k2_lo <= 0.0 && k2_hi >= 0.0) add(true, true);
+  if (k2_hi > 0.0) {
+    const bool external23 = k3 < 0.0;
+    if (k1_lo <= 0.0) add(true, external23);
+    if (k1_hi > 0.0 && std::max(k1_lo, 0.0) <= k2_hi) add(false, external23);
+  }
+  if (k2_lo < 0.0) {
+    const bool external23 = k3 > 0.0;
+    if (k1_hi >= 0.0) add(true, external23);
+    if (k1_lo < 0.0 && std::min(k1_hi, 0.0) >= k2_lo) add(false, external23);
+  }
+  return mask;
+}
+
+// One cell of (kappa1, s1): the exact evaluation at its centre and the cases the whole
+// cell may hold, from sound bounds of kappa2 and s2 over it.
+struct CellProbe {
+  Eval14 centre;
+  unsigned mask = 0;
+  Status excluded = Status::kOk;  ///< the first test that emptied the mask
+};
+
+// The bounds follow from how far section 1's tip and normal can move over the cell of
+// half-widths (hk, hs): |dp1/ds1| = 1 and |dp1/dkappa1| <= s1^2 / 2, so p1 stays within
+// rho_p of the centre's; its heading kappa1 s1 moves by at most dtheta, and n1 by at most
+// that angle. Then, with w = c - p1 (|w| = d at the centre),
+//   kappa2 = 2 (w.n1 + sigma r) / (|w|^2 - r^2): numerator within 2 (rho_p + d rho_n),
+//   denominator within [(d - rho_p)^2, (d + rho_p)^2] - r^2;
+// section 2's end normal is m / |m| with m = n1 - kappa2 w, whose direction moves by at
+// most asin(x) <= x / sqrt(1 - x^2), x = rho_m / |m|; its turn delta (n1 to m) by that plus
+// dtheta, its chord |T - p1| (T = c + sigma r m / |m|) by rho_p + r times it, and
+// s2 = chord / sinc(delta / 2) is monotone in |delta| on [0, 2 pi).
+CellProbe probeCell(const Arm& arm, const ObjectCircle& cir, double sigma, double k1c, double s1c,
+                    double hk, double hs, double tol) {
+  CellProbe probe;
+  Geometry14 geo;
+  probe.centre = evaluate14(arm, cir, k1c, s1c, sigma, tol, &geo);
+  const SectionSpec& sec2 = arm.section(1);
+  const double r = cir.radius, k3 = -sigma / r;
+  const double s_far = std::abs(s1c) + hs;
+  const double dtheta = hk * s_far + hs * std::abs(k1c);
+  const double rho_n = std::min(2.0, dtheta);
+  const double rho_p = hs + 0.5 * hk * s_far * s_far;
+  const double d = (cir.center - geo.p1).norm();
+  if (d + rho_p <= r) {  // section 1 ends inside the circle everywhere in the cell
+    probe.excluded = Status::kInside;
+    return probe;
+  }
+  // kappa2 over the cell (unbounded where section 1 may end on the circle), cut to section 2's
+  // range: only points inside it can be feasible, so the bounds below need hold only there.
+  double k2_lo = sec2.kappa.min - tol, k2_hi = sec2.kappa.max + tol;
+  const bool outside = d - rho_p > r;
+  // kappa2 = A + B with u = w / |w|:  A = 2 (u.n1) / (|w| + r) is tame, and
+  // B = 2 r sigma (1 + sigma u.n1) / (|w|^2 - r^2) carries the blow-up at the circle with a
+  // known sign, so a cell that reaches the circle still bounds kappa2 on one side.
+  const double den_hi = (d + rho_p) * (d + rho_p) - r * r;
+  const double den_lo = outside ? (d - rho_p) * (d - rho_p) - r * r : 0.0;
+  const Eigen::Vector2d u = (cir.center - geo.p1) / d;
+  const double un_e = 2.0 * rho_p / d + rho_n;
+  const double un_lo = std::max(-1.0, u.dot(geo.n1) - un_e);
+  const double un_hi = std::min(1.0, u.dot(geo.n1) + un_e);
+  const double y_lo = d - rho_p + r, y_hi = d + rho_p + r;  // |w| + r > 0: d + rho_p > r
+  const double a_lo = un_lo >= 0.0 ? 2.0 * un_lo / y_hi : 2.0 * un_lo / std::max(y_lo, 1e-300);
+  const double a_hi = un_hi >= 0.0 ? 2.0 * un_hi / std::max(y_lo, 1e-300) : 2.0 * un_hi / y_hi;
+  const double z_lo = sigma > 0.0 ? 1.0 + un_lo : 1.0 - un_hi;  // 1 + sigma u.n1 in [0, 2]
+  const double z_hi = sigma > 0.0 ? 1.0 + un_hi : 1.0 - un_lo;
+  const double b_small = 2.0 * r * std::max(0.0, z_lo) / den_hi;
+  const double b_large = den_lo > 0.0 ? 2.0 * r * z_hi / den_lo : kInf;
+  double lo = a_lo + (sigma > 0.0 ? b_small : -b_large);
+  double hi = a_hi + (sigma > 0.0 ? b_large : -b_small);
+  if (outside) {
+    // The mean-value form is tighter once cells are small: with t1 section 1's tangent and
+    // q = dp1/dkappa1 (|q| <= s1^2 / 2),
+    //   dkappa2/ds1 = 2 (w.t1)(kappa2 - kappa1) / D,
+    //   dkappa2/dkappa1 = 2 (kappa2 w.q - q.n1 - s1 w.t1) / D,
+    // bounded over the cell by the enclosures above (moving p1 along t1 leaves w.n1 alone,
+    // which the bounds of the numerator cannot see).
+    const Eigen::Vector2d t1(-geo.n1.y(), geo.n1.x());
+    const double wt = std::abs((cir.center - geo.p1).dot(t1)) + rho_p + d * rho_n;
+    const double k2_abs = std::max(std::abs(lo), std::abs(hi));
+    const double k12 = std::max(std::abs(hi - (k1c - hk)), std::abs(lo - (k1c + hk)));
+    const double q = 0.5 * s_far * s_far;
+    const double grad_s = 2.0 * wt * k12 / den_lo;
+    const double grad_k = 2.0 * (k2_abs * (d + rho_p) * q + q + s_far * wt) / den_lo;
+    const double spread = grad_s * hs + grad_k * hk;
+    lo = std::max(lo, probe.centre.kappa2 - spread);
+    hi = std::min(hi, probe.centre.kappa2 + spread);
+  }
+  k2_lo = std::max(k2_lo, lo);
+  k2_hi = std::min(k2_hi, hi);
+  if (k2_lo > k2_hi) {
+    probe.excluded = Status::kKappa2;
+    return probe;
+  }
+  probe.mask = caseMask(k1c - hk, k1c + hk, k2_lo, k2_hi, k3);
+  if (probe.mask == 0u) {
+    probe.excluded = Status::kNoCase;
+    return probe;
+  }
+  if (!outside || probe.centre.status < Status::kNoCase) return probe;
+  if (!probe.centre.has_arc) {  // the cell's s2 bound needs the centre's section 2
+    probe.centre = evaluate14(arm, cir, k1c, s1c, sigma, tol, &geo, true);
+    if (!probe.centre.has_arc) return probe;
+  }
+  const double k2c = probe.centre.kappa2;
+  const double m_norm = geo.m.norm();
+  const double dk2 = std::max(std::abs(k2_hi - k2c), std::abs(k2_lo - k2c));
+  const double rho_m = rho_n + dk2 * (d + rho_p) + std::abs(k2c) * rho_p;
+  if (!(rho_m < 0.9 * m_norm)) return probe;
+  const double x = rho_m / m_norm;
+  const double alpha = x / std::sqrt(1.0 - x * x);  // >= asin(x), the angle m can turn by
+  const double chord_e = rho_p + r * alpha;
+  const double chord_lo = std::max(0.0, geo.chord - chord_e), chord_hi = geo.chord + chord_e;
+  const double turn_e = dtheta + alpha;
+  const Range& s2r = sec2.length;
+  // s2 = chord / sinc(|delta| / 2), increasing in |delta| on [0, 2 pi).
+  auto meets = [&](double abs_lo, double abs_hi, double s2_lo, double s2_hi) {
+    if (s2_lo > s2r.max + tol || s2_hi < s2r.min - tol) return false;
+    s2_lo = std::max(s2_lo, chord_lo / sinc(0.5 * abs_lo));
+    if (abs_hi < 2.0 * kPi) s2_hi = std::min(s2_hi, chord_hi / sinc(0.5 * abs_hi));
+    return s2_lo <= s2r.max + tol && s2_hi >= s2r.min - tol;
+  };
+  bool possible = true;
+  if (k2_lo > 0.0 || k2_hi < 0.0) {
+    // kappa2 keeps one sign: |delta| lies in (0, 2 pi) and s2 = |delta| / |kappa2| too. The
+    // centre's |delta| moves by at most turn_e; where that leaves (0, 2 pi) the branch wraps
+    // to the far end, which becomes a second piece.
+    double turn = geo.turn;  // on the centre's side of zero: move it to the cell's side
+    if (k2_lo > 0.0 && turn < 0.0) turn += 2.0 * kPi;
+    if (k2_hi < 0.0 && turn > 0.0) turn -= 2.0 * kPi;
+    const double a = std::abs(turn), two_pi = 2.0 * kPi;
+    const double k_min = std::min(std::abs(k2_lo), std::abs(k2_hi));
+    const double k_max = std::max(std::abs(k2_lo), std::abs(k2_hi));
+    auto piece = [&](double from, double to) { return meets(from, to, from / k_max, to / k_min); };
+    const double turn_lo = a - turn_e, turn_hi = a + turn_e;
+    possible = piece(std::max(turn_lo, 0.0), std::min(turn_hi, two_pi));
+    if (!possible && turn_lo < 0.0) possible = piece(two_pi + turn_lo, two_pi);
+    if (!possible && turn_hi > two_pi) possible = piece(0.0, turn_hi - two_pi);
+  } else {
+    possible = meets(0.0, 2.0 * kPi, 0.0, kInf);  // only s2 >= chord
+  }
+  if (!possible) {
+    probe.mask = 0;
+    probe.excluded = Status::kLength2;
+  }
+  return probe;
 }
 
 class TangentFamily : public GraspFamily {
@@ -236,7 +402,7 @@ class TangentFamily : public GraspFamily {
   }
 
   GraspConfiguration representative() const override {
-    // The feasible grid corner nearest the corners' centroid, with s3 mid-interval.
+    // The feasible point found at set-up nearest the centroid of all found, s3 mid-interval.
     double ck = 0.0, cs = 0.0;
     for (const auto& c : corners_) {
       ck += c.k1;
@@ -271,9 +437,120 @@ class TangentFamily : public GraspFamily {
   std::vector<Corner> corners_;
 };
 
+// What keeps an evaluated point from being a grasp of `grasp_case`, as residuals in units
+// of the ranges' widths (zero when met), each with its gradient in (kappa1, s1) given the
+// gradients of kappa2 and s2 there: section 2's kappa2 and s2 ranges (aimed slightly
+// inside), and the curvature signs of the case (kappa1 and kappa2 pushed to the sign they
+// need, |kappa1| <= |kappa2| for an internal C1-C2).
+struct CaseMiss {
+  int count = 0;
+  double value[4] = {0.0, 0.0, 0.0, 0.0};
+  Eigen::Vector2d grad[4];
+  double total() const {
+    double t = 0.0;
+    for (int i = 0; i < count; ++i) t += std::abs(value[i]);
+    return t;
+  }
+};
+
+CaseMiss caseMiss(const Arm& arm, double k1, double k3, const Eval14& e, int grasp_case,
+                  const Eigen::Vector2d& dk2, const Eigen::Vector2d& ds2) {
+  CaseMiss miss;
+  const Range& kr = arm.section(1).kappa;
+  const Range& sr = arm.section(1).length;
+  const double w1 = std::max(arm.section(0).kappa.width(), 1e-12);
+  const double w2 = std::max(kr.width(), 1e-12), ws = std::max(sr.width(), 1e-12);
+  auto add = [&miss](double v, const Eigen::Vector2d& g) {
+    miss.value[miss.count] = v;
+    miss.grad[miss.count] = g;
+    ++miss.count;
+  };
+  auto range = [&add](double v, const Range& rg, double w, const Eigen::Vector2d& g) {
+    const double inset = 1e-3 * w, lo = rg.min + inset, hi = rg.max - inset;
+    if (v < lo) add((v - lo) / w, g / w);
+    if (v > hi) add((v - hi) / w, g / w);
+  };
+  const double k2 = e.kappa2, eps1 = 1e-3 * w1, eps2 = 1e-3 * w2;
+  range(k2, kr, w2, dk2);
+  if (e.has_arc) range(e.s2, sr, ws, ds2);
+  const bool external12 = grasp_case <= 2, external23 = grasp_case % 2 == 1;
+  const double side3 = k3 > 0.0 ? 1.0 : -1.0;
+  const Eigen::Vector2d dk1(1.0, 0.0);
+  if (external23 && k2 * side3 > 0.0) add(k2 / w2, dk2 / w2);
+  if (!external23 && k2 * side3 < eps2) add((k2 - eps2 * side3) / w2, dk2 / w2);
+  const double side2 = k2 >= 0.0 ? 1.0 : -1.0;
+  if (external12 && k1 * k2 > 0.0) add(k1 / w1, dk1 / w1);
+  if (!external12) {
+    if (k1 * side2 < eps1) {
+      add((k1 - eps1 * side2) / w1, dk1 / w1);
+    } else if (std::abs(k1) > std::abs(k2)) {
+      add((std::abs(k1) - std::abs(k2)) / w1, (side2 * dk1 - side2 * dk2) / w1);
+    }
+  }
+  return miss;
+}
+
+// Gauss-Newton (damped) on caseMiss from (k1, s1), inside section 1's box: a thin feasible
+// set (a sliver between level curves of kappa2 and s2, or along a sign change) that cell
+// centres keep missing is reached in a few steps from a nearby centre. Finite differences
+// of steps (step_k, step_s); spends `budget`.
+bool polishTowardsCase(const Arm& arm, const ObjectCircle& cir, double sigma, int grasp_case,
+                       double k1, double s1, double step_k, double step_s, double tol, int* budget,
+                       double* out_k1, double* out_s1) {
+  const Range& k1r = arm.section(0).kappa;
+  const Range& s1r = arm.section(0).length;
+  const double k3 = -sigma / cir.radius;
+  for (int iter = 0; iter < 8 && *budget >= 3; ++iter) {
+    *budget -= 3;
+    const Eval14 e = evaluate14(arm, cir, k1, s1, sigma, tol, nullptr, true);
+    if (!e.has_arc) return false;
+    if (e.status == Status::kOk && e.grasp_case == grasp_case) {
+      *out_k1 = k1;
+      *out_s1 = s1;
+      return true;
+    }
+    const double dk = k1 + step_k <= k1r.max ? step_k : -step_k;
+    const double ds = s1 + step_s <= s1r.max ? step_s : -step_s;
+    const Eval14 ek = evaluate14(arm, cir, k1 + dk, s1, sigma, tol, nullptr, true);
+    const Eval14 es = evaluate14(arm, cir, k1, s1 + ds, sigma, tol, nullptr, true);
+    if (!ek.has_arc || !es.has_arc) return false;
+    const Eigen::Vector2d dk2((ek.kappa2 - e.kappa2) / dk, (es.kappa2 - e.kappa2) / ds);
+    const Eigen::Vector2d ds2((ek.s2 - e.s2) / dk, (es.s2 - e.s2) / ds);
+    const CaseMiss miss = caseMiss(arm, k1, k3, e, grasp_case, dk2, ds2);
+    if (miss.count == 0) return false;  // in range but for the coupled limits: no direction
+    Eigen::Matrix2d jtj = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d jtf = Eigen::Vector2d::Zero();
+    for (int i = 0; i < miss.count; ++i) {
+      jtj += miss.grad[i] * miss.grad[i].transpose();
+      jtf += miss.grad[i] * miss.value[i];
+    }
+    jtj.diagonal().array() += 1e-9 * jtj.trace() + 1e-300;
+    const double det = jtj(0, 0) * jtj(1, 1) - jtj(0, 1) * jtj(1, 0);
+    if (!(std::abs(det) > 0.0)) return false;
+    const Eigen::Vector2d delta = -Eigen::Vector2d(jtj(1, 1) * jtf.x() - jtj(0, 1) * jtf.y(),
+                                                   jtj(0, 0) * jtf.y() - jtj(1, 0) * jtf.x()) /
+                                  det;
+    if (!delta.allFinite()) return false;
+    k1 = std::clamp(k1 + delta.x(), k1r.min, k1r.max);
+    s1 = std::clamp(s1 + delta.y(), s1r.min, s1r.max);
+  }
+  return false;
+}
+
+// What the probes saw of one case, for the reason when it is infeasible.
 struct CaseStats {
-  int classified = 0, kappa_ok = 0, length_ok = 0, feasible = 0;
+  int classified = 0, kappa_ok = 0, length_ok = 0, unresolved = 0;
   double k2_lo = kInf, k2_hi = -kInf, s2_lo = kInf, s2_hi = -kInf;
+  void add(const Eval14& e) {
+    ++classified;
+    k2_lo = std::min(k2_lo, e.kappa2);
+    k2_hi = std::max(k2_hi, e.kappa2);
+    if (e.status == Status::kKappa2) return;
+    ++kappa_ok;
+    s2_lo = std::min(s2_lo, e.s2);
+    s2_hi = std::max(s2_hi, e.s2);
+    if (e.status != Status::kLength2) ++length_ok;
+  }
 };
 
 void solveTangentCases(const std::shared_ptr<const Arm>& arm, const ObjectCircle& cir,
@@ -290,370 +567,192 @@ void solveTangentCases(const std::shared_ptr<const Arm>& arm, const ObjectCircle
     sheet_problem[sheet] = wrapProblem(sec3, 3, -sigma / r, r, o.wrap);
     s3[sheet] = wrapLengths(sec3, -sigma / r, r, o.wrap);
   }
-  // Grid of (kappa1, s1): (g+1)^2 corners on both sheets.
-  const int side = g + 1;
-  std::vector<Eval14> grid(static_cast<size_t>(2 * side * side));
-  auto at = [side](int sheet, int i, int j) {
-    return static_cast<size_t>((sheet * side + i) * side + j);
+  struct Box {
+    int sheet, level;
+    unsigned mask;       // cases the cell may hold
+    unsigned delegated;  // cases its four children serve instead
+    double k1c, s1c, hk, hs;
+    Eval14 centre;
+    float miss[4];  // how far the centre is from being a grasp of each case (when queued)
   };
+  std::vector<Box> boxes;
+  boxes.reserve(static_cast<size_t>(8 * g * g + 64));
   CaseStats stats[4];
-  int inside = 0;
-  const double dk = sec1.kappa.width() / g, ds = sec1.length.width() / g;
-  std::vector<char> has_s2(grid.size(), 0);
-  // The full evaluation (s2 and limits) only where kappa2 fits, or lazily for a cell.
-  auto full = [&](int sheet, int i, int j) -> const Eval14& {
-    const size_t k = at(sheet, i, j);
-    if (!has_s2[k]) {
-      const Eval14 e = evaluate14(*arm, cir, sec1.kappa.min + dk * i, sec1.length.min + ds * j,
-                                  sheet == 0 ? 1.0 : -1.0, o.tolerance);
-      if (e.grasp_case == grid[k].grasp_case) grid[k] = e;
-      has_s2[k] = 1;
-    }
-    return grid[k];
+  std::vector<TangentFamily::Corner> corners[4];
+  std::vector<ParameterCell> cells[4];
+  unsigned found = 0;
+  int budget = std::max(0, o.refine_budget);
+  bool any_inside = false;
+  // Best-first queues, one per case, filled once the cover phase is over.
+  std::vector<size_t> queue[4];
+  bool queued = false;
+  auto nearer = [&boxes](int c) {
+    return [&boxes, c](size_t a, size_t b) { return boxes[a].miss[c] > boxes[b].miss[c]; };
   };
-  for (int i = 0; i < side; ++i) {
-    const double k1 = sec1.kappa.min + dk * i;
-    // Walk section 1's tip along s1 by a fixed rigid step (the grid only selects cells;
-    // every configuration is evaluated exactly).
-    const PlanarPose start = advance(PlanarPose{}, k1, sec1.length.min);
-    Eigen::Vector2d p = start.point;
-    double cp = std::cos(start.heading), sp = std::sin(start.heading);
-    const double half = 0.5 * k1 * ds, chord = ds * sinc(half);
-    const double tx = -std::sin(half) * chord, tz = std::cos(half) * chord;
-    const double cd = std::cos(k1 * ds), sd = std::sin(k1 * ds);
-    for (int j = 0; j < side; ++j) {
-      if (j > 0) {
-        p += Eigen::Vector2d(cp * tx - sp * tz, sp * tx + cp * tz);
-        const double c2 = cp * cd - sp * sd;
-        sp = sp * cd + cp * sd;
-        cp = c2;
-      }
-      const Eigen::Vector2d n1(-cp, -sp);
-      for (int sheet = 0; sheet < 2; ++sheet) {
-        if (!sheet_problem[sheet].empty()) continue;
-        grid[at(sheet, i, j)] =
-            classify14(*arm, p, n1, k1, cir, sheet == 0 ? 1.0 : -1.0, o.tolerance);
-        const Eval14& e = grid[at(sheet, i, j)].status == Status::kLength2 ? full(sheet, i, j)
-                                                                           : grid[at(sheet, i, j)];
-        if (e.status == Status::kInside) ++inside;
-        if (e.grasp_case == 0) continue;
-        CaseStats& st = stats[e.grasp_case - 1];
-        ++st.classified;
-        st.k2_lo = std::min(st.k2_lo, e.kappa2);
-        st.k2_hi = std::max(st.k2_hi, e.kappa2);
-        if (e.status == Status::kKappa2) continue;
-        ++st.kappa_ok;
-        if (e.status == Status::kLength2) {
-          st.s2_lo = std::min(st.s2_lo, e.s2);
-          st.s2_hi = std::max(st.s2_hi, e.s2);
-          continue;
-        }
-        ++st.length_ok;
-        if (e.status == Status::kOk) ++st.feasible;
+  const Eigen::Vector2d no_grad = Eigen::Vector2d::Zero();
+  // A centre where section 1 ends inside the circle says nothing of the cell's other points
+  // (which the bounds kept): it ranks as a middling miss, not a hopeless one.
+  auto enqueue = [&](size_t index, int c) {
+    Box& b = boxes[index];
+    if (b.centre.status >= Status::kNoCase) {
+      const double k3 = (b.sheet == 0 ? -1.0 : 1.0) / r;
+      b.miss[c] =
+          static_cast<float>(caseMiss(*arm, b.k1c, k3, b.centre, c + 1, no_grad, no_grad).total());
+    }
+    queue[c].push_back(index);
+    std::push_heap(queue[c].begin(), queue[c].end(), nearer(c));
+  };
+  auto probe = [&](int sheet, int level, double k1c, double s1c, double hk, double hs,
+                   unsigned parent_mask) {
+    --budget;
+    const double sigma = sheet == 0 ? 1.0 : -1.0;
+    const CellProbe p = probeCell(*arm, cir, sigma, k1c, s1c, hk, hs, o.tolerance);
+    const Eval14& e = p.centre;
+    if (e.status == Status::kInside) any_inside = true;
+    if (e.grasp_case > 0) {
+      stats[e.grasp_case - 1].add(e);
+      if (e.status == Status::kOk) {
+        corners[e.grasp_case - 1].push_back({sheet, k1c, s1c});
+        found |= 1u << (e.grasp_case - 1);
       }
     }
-  }
-  // Active cells of all four cases in one pass over the grid (the case of a point follows
-  // from its curvature signs, so one evaluation serves every case). A cell is active for a
-  // case when the hull of its corners' kappa2 (and s2, where known) meets section 2's
-  // ranges: smooth closed forms make the hull a close estimate of the cell's values, so
-  // thin feasible bands between grid points are kept. Where the corners disagree on the
-  // case, a sliver of any case may pass between them: then every corner with values
-  // bounds the hull.
-  std::vector<ParameterCell> case_cells[4];
-  for (auto& v : case_cells) v.reserve(static_cast<size_t>(2 * g * g));
-  // A byte per grid point for a quick rejection of most cells: its case (bits 0-2),
-  // whether it is unclassified (section 1 ends inside the circle, bit 3), and where its
-  // kappa2 lies relative to section 2's range (bit 4 below, 5 inside, 6 above).
-  std::vector<unsigned char> code(grid.size(), 0);
-  for (size_t k = 0; k < grid.size(); ++k) {
-    const Eval14& e = grid[k];
-    unsigned c = static_cast<unsigned>(e.grasp_case);
-    if (e.status == Status::kInside) {
-      c |= 8u;
-    } else {
-      c |= e.kappa2 < sec2.kappa.min ? 16u : (e.kappa2 > sec2.kappa.max ? 64u : 32u);
+    const unsigned mask = p.mask & parent_mask;
+    if (mask == 0u) return;
+    boxes.push_back({sheet, level, mask, 0u, k1c, s1c, hk, hs, e, {1.0f, 1.0f, 1.0f, 1.0f}});
+    if (!queued) return;
+    for (int c = 0; c < 4; ++c) {
+      if (((mask & ~found) >> c) & 1u) enqueue(boxes.size() - 1, c);
     }
-    code[k] = static_cast<unsigned char>(c);
-  }
+  };
+  const double hk0 = 0.5 * sec1.kappa.width() / g, hs0 = 0.5 * sec1.length.width() / g;
   for (int sheet = 0; sheet < 2; ++sheet) {
     if (!sheet_problem[sheet].empty()) continue;
     for (int i = 0; i < g; ++i) {
       for (int j = 0; j < g; ++j) {
-        const size_t idx[4] = {at(sheet, i, j), at(sheet, i, j + 1), at(sheet, i + 1, j),
-                               at(sheet, i + 1, j + 1)};
-        {
-          // Every kappa2 hull below is a sub-hull of the hull of all classified corners:
-          // when those all lie on one side of section 2's range, so does every hull. Nor
-          // is a cell of any case when its corners agree on "no case".
-          const unsigned c0 = code[idx[0]], c1 = code[idx[1]], c2 = code[idx[2]], c3 = code[idx[3]];
-          const unsigned sides = (c0 | c1 | c2 | c3) >> 4;
-          if (sides == 0u || sides == 1u || sides == 4u) continue;
-          const bool same_case = (((c0 ^ c1) | (c0 ^ c2) | (c0 ^ c3)) & 7u) == 0u;
-          if (same_case && (c0 & 7u) == 0u) continue;
-        }
-        // kappa2 hulls of the corners of each case (index 0: classified, no case) and of
-        // every classified corner, in one sweep over the four corners.
-        double k_lo[5], k_hi[5];
-        std::fill(k_lo, k_lo + 5, kInf);
-        std::fill(k_hi, k_hi + 5, -kInf);
-        double all_lo = kInf, all_hi = -kInf;
-        const int first = grid[idx[0]].grasp_case;
-        unsigned present = 0;
-        bool mixed = false;
-        for (size_t q : idx) {
-          const Eval14& e = grid[q];
-          mixed |= e.grasp_case != first;
-          if (e.status == Status::kInside) continue;
-          const size_t gc = static_cast<size_t>(e.grasp_case);
-          present |= 1u << gc;
-          k_lo[gc] = std::min(k_lo[gc], e.kappa2);
-          k_hi[gc] = std::max(k_hi[gc], e.kappa2);
-          all_lo = std::min(all_lo, e.kappa2);
-          all_hi = std::max(all_hi, e.kappa2);
-        }
-        if ((present & 0x1eu) == 0 && !mixed) continue;
-        if (all_lo > sec2.kappa.max || all_hi < sec2.kappa.min) continue;
-        for (int c = 0; c < 4; ++c) {
-          const bool mine = (present >> (c + 1)) & 1u;
-          if (!mine && !mixed) continue;
-          const double lo = mine ? k_lo[c + 1] : all_lo, hi = mine ? k_hi[c + 1] : all_hi;
-          if (lo > sec2.kappa.max || hi < sec2.kappa.min) continue;
-          auto counts = [&](size_t q) {
-            return mine ? grid[q].grasp_case == c + 1 : grid[q].status != Status::kInside;
-          };
-          double s_lo = kInf, s_hi = -kInf;
-          for (int d = 0; d < 4; ++d) {
-            const size_t q = idx[d];
-            if (!counts(q)) continue;
-            const Eval14& f = full(sheet, i + d / 2, j + d % 2);
-            if (f.status < Status::kKappa2) continue;
-            s_lo = std::min(s_lo, f.s2);
-            s_hi = std::max(s_hi, f.s2);
-          }
-          if (s_lo > sec2.length.max || s_hi < sec2.length.min) continue;
-          ParameterCell cell;
-          cell.sheet = sheet;
-          cell.lo = {sec1.kappa.min + dk * i, sec1.length.min + ds * j, s3[sheet].min};
-          cell.hi = {cell.lo[0] + dk, cell.lo[1] + ds, s3[sheet].max};
-          cell.weight =
-              std::max(dk, 1e-300) * std::max(ds, 1e-300) * std::max(s3[sheet].width(), 1e-300);
-          case_cells[c].push_back(cell);
-        }
+        probe(sheet, 0, sec1.kappa.min + hk0 * (2 * i + 1), sec1.length.min + hs0 * (2 * j + 1),
+              hk0, hs0, 0xfu);
       }
     }
   }
-  // Adaptive refinement for the cases no grid point satisfies: a feasible set smaller than a
-  // cell (typically a corner of section 2's ranges, kappa2 near its max with s2 near its min)
-  // hides between corners whose hulls only just reach the ranges. Every cell that could hold
-  // such points is split into quadrants, breadth first, down to `refine_depth` levels or until
-  // `refine_budget` evaluations are spent; the cells left standing replace that case's grid
-  // cells (they are disjoint, so rejection sampling stays uniform in (kappa1, s1)).
-  unsigned needy = 0;
+  auto split = [&](size_t index, unsigned mask) {
+    boxes[index].delegated = mask;
+    const Box b = boxes[index];
+    const double hk = 0.5 * b.hk, hs = 0.5 * b.hs;
+    for (int q = 0; q < 4; ++q) {
+      probe(b.sheet, b.level + 1, b.k1c + (q < 2 ? -hk : hk), b.s1c + (q % 2 == 0 ? -hs : hs), hk,
+            hs, mask);
+    }
+  };
+  // Down to cover_depth, every cell is split for every case it may hold (so the cells that
+  // sampling draws from hug each family).
+  const int cover = std::min(o.cover_depth, o.refine_depth);
+  std::vector<size_t> leaves;
+  for (size_t next = 0; next < boxes.size(); ++next) {
+    if (boxes[next].level < cover && budget >= 4) {
+      split(next, boxes[next].mask);
+    } else {
+      leaves.push_back(next);
+    }
+  }
+  // Then best first, for each case without a point: its cell whose centre comes closest to
+  // being a grasp of the case is split next, and from the second level on the centre also
+  // starts a local search (polishTowardsCase). The cases take turns by evaluations spent,
+  // so one the bounds cannot exclude does not starve the others.
+  queued = true;
   for (int c = 0; c < 4; ++c) {
-    if (stats[c].feasible == 0) needy |= 1u << c;
+    for (size_t k : leaves) {
+      if (((boxes[k].mask & ~found) >> c) & 1u) enqueue(k, c);
+    }
   }
-  std::vector<TangentFamily::Corner> refined_corners[4];
-  if (needy != 0u && o.refine_depth > 0) {
-    // The cases a box may hold, from the hulls of kappa2 and s2 at its corners, each widened
-    // by `grow` times its spread (a smooth map deviates from the corners' hull by a fraction
-    // of their spread, so the margin stays conservative as boxes shrink). Corners that
-    // disagree on the case bound every case by the hull of all classified corners.
-    auto candidates = [&](const Eval14* const* pts, double grow) {
-      double k_lo[5], k_hi[5], s_lo[5], s_hi[5];
-      std::fill(k_lo, k_lo + 5, kInf);
-      std::fill(k_hi, k_hi + 5, -kInf);
-      std::fill(s_lo, s_lo + 5, kInf);
-      std::fill(s_hi, s_hi + 5, -kInf);
-      unsigned present = 0;
-      bool mixed = false, off_circle = false;
-      for (int d = 0; d < 4; ++d) {
-        const Eval14& e = *pts[d];
-        mixed |= e.grasp_case != pts[0]->grasp_case;
-        if (e.status == Status::kInside) {
-          off_circle = true;
-          continue;
-        }
-        for (const size_t h : {static_cast<size_t>(e.grasp_case), size_t{0}}) {
-          k_lo[h] = std::min(k_lo[h], e.kappa2);
-          k_hi[h] = std::max(k_hi[h], e.kappa2);
-          s_lo[h] = std::min(s_lo[h], e.s2);
-          s_hi[h] = std::max(s_hi[h], e.s2);
-          if (h == 0) break;
-        }
-        present |= 1u << e.grasp_case;
-      }
-      auto meets = [grow](double lo, double hi, const Range& range) {
-        const double m = grow * (hi - lo);
-        return lo - m <= range.max && hi + m >= range.min;
-      };
-      // Next to the circle (section 1 ending inside it on some corner) kappa2 and s2 grow
-      // without bound, and the corners outside say nothing of the values in between.
-      if (off_circle && present != 0u) return needy;
-      unsigned mask = 0;
-      for (int c = 0; c < 4; ++c) {
-        if (!((needy >> c) & 1u)) continue;
-        const size_t h = mixed ? 0 : static_cast<size_t>(c + 1);
-        if (!mixed && !((present >> (c + 1)) & 1u)) continue;
-        if (!(k_lo[h] <= k_hi[h])) continue;
-        if (!meets(k_lo[h], k_hi[h], sec2.kappa) || !meets(s_lo[h], s_hi[h], sec2.length)) continue;
-        mask |= 1u << c;
-      }
-      return mask;
-    };
-    struct Box {
-      int sheet, level;
-      unsigned mask;
-      double k_lo, s_lo, dk, ds;
-      Eval14 corner[4];  // (k_lo, s_lo), (k_lo, s_hi), (k_hi, s_lo), (k_hi, s_hi)
-    };
-    std::vector<Box> boxes;
-    for (int sheet = 0; sheet < 2; ++sheet) {
-      if (!sheet_problem[sheet].empty()) continue;
-      for (int i = 0; i < g; ++i) {
-        for (int j = 0; j < g; ++j) {
-          Box b;
-          b.sheet = sheet;
-          b.level = 0;
-          b.k_lo = sec1.kappa.min + dk * i;
-          b.s_lo = sec1.length.min + ds * j;
-          b.dk = dk;
-          b.ds = ds;
-          const Eval14* pts[4];
-          for (int d = 0; d < 4; ++d) {
-            b.corner[d] = full(sheet, i + d / 2, j + d % 2);
-            pts[d] = &b.corner[d];
-          }
-          b.mask = candidates(pts, o.refine_margin);
-          if (b.mask != 0u) boxes.push_back(b);
-        }
+  constexpr int kPolishesPerCase = 8;
+  int spent[4] = {0, 0, 0, 0}, polished[4] = {0, 0, 0, 0};
+  while (budget >= 4) {
+    int c = -1;
+    for (int k = 0; k < 4; ++k) {
+      if (((found >> k) & 1u) || queue[k].empty()) continue;
+      if (c < 0 || spent[k] < spent[c]) c = k;
+    }
+    if (c < 0) break;
+    std::pop_heap(queue[c].begin(), queue[c].end(), nearer(c));
+    const size_t index = queue[c].back();
+    queue[c].pop_back();
+    const Box b = boxes[index];
+    if (b.delegated != 0u || b.level >= o.refine_depth) continue;
+    const int before = budget;
+    if (b.level > cover && polished[c] < kPolishesPerCase) {
+      ++polished[c];
+      double k1, s1;
+      if (polishTowardsCase(*arm, cir, b.sheet == 0 ? 1.0 : -1.0, c + 1, b.k1c, b.s1c,
+                            1e-3 * b.hk + 1e-9, 1e-3 * b.hs + 1e-12, o.tolerance, &budget, &k1,
+                            &s1)) {
+        corners[c].push_back({b.sheet, k1, s1});
+        found |= 1u << c;
       }
     }
-    int budget = o.refine_budget;
-    unsigned open = needy;  // needy cases still without a feasible point
-    auto eval = [&](int sheet, double k1, double s1) {
-      --budget;
-      const Eval14 e = evaluate14(*arm, cir, k1, s1, sheet == 0 ? 1.0 : -1.0, o.tolerance);
-      if (e.status == Status::kOk && ((needy >> (e.grasp_case - 1)) & 1u)) {
-        refined_corners[e.grasp_case - 1].push_back({sheet, k1, s1});
-        open &= ~(1u << (e.grasp_case - 1));
-      }
-      return e;
-    };
-    std::vector<ParameterCell> leaves[4];
-    auto emit = [&](const Box& b) {
-      ParameterCell cell;
-      cell.sheet = b.sheet;
-      cell.lo = {b.k_lo, b.s_lo, s3[b.sheet].min};
-      cell.hi = {b.k_lo + b.dk, b.s_lo + b.ds, s3[b.sheet].max};
-      cell.weight =
-          std::max(b.dk, 1e-300) * std::max(b.ds, 1e-300) * std::max(s3[b.sheet].width(), 1e-300);
-      for (int c = 0; c < 4; ++c) {
-        if ((b.mask >> c) & 1u) leaves[c].push_back(cell);
-      }
-    };
-    // Breadth first, so a spent budget leaves every region refined to a similar depth.
-    for (size_t next = 0; next < boxes.size(); ++next) {
-      const Box b = boxes[next];
-      if (b.level >= o.refine_depth || budget < 5 || (b.mask & open) == 0u) {
-        emit(b);
-        continue;
-      }
-      // The 3x3 points of the box: its corners, edge midpoints and centre.
-      const double hk = 0.5 * b.dk, hs = 0.5 * b.ds;
-      Eval14 p[3][3];
-      p[0][0] = b.corner[0];
-      p[0][2] = b.corner[1];
-      p[2][0] = b.corner[2];
-      p[2][2] = b.corner[3];
-      p[0][1] = eval(b.sheet, b.k_lo, b.s_lo + hs);
-      p[1][0] = eval(b.sheet, b.k_lo + hk, b.s_lo);
-      p[1][1] = eval(b.sheet, b.k_lo + hk, b.s_lo + hs);
-      p[1][2] = eval(b.sheet, b.k_lo + hk, b.s_lo + b.ds);
-      p[2][1] = eval(b.sheet, b.k_lo + b.dk, b.s_lo + hs);
-      for (int qi = 0; qi < 2; ++qi) {
-        for (int qj = 0; qj < 2; ++qj) {
-          Box q;
-          q.sheet = b.sheet;
-          q.level = b.level + 1;
-          q.k_lo = b.k_lo + hk * qi;
-          q.s_lo = b.s_lo + hs * qj;
-          q.dk = hk;
-          q.ds = hs;
-          const Eval14* pts[4];
-          for (int d = 0; d < 4; ++d) {
-            q.corner[d] = p[qi + d / 2][qj + d % 2];
-            pts[d] = &q.corner[d];
-          }
-          q.mask = candidates(pts, o.refine_margin) & b.mask;
-          if (q.mask != 0u) boxes.push_back(q);
-        }
-      }
-    }
+    const unsigned mask = b.mask & ~found;
+    if (mask != 0u) split(index, mask);
+    spent[c] += before - budget;
+  }
+  // Each case's cells are the leaves of its own splits: disjoint, so rejection sampling
+  // stays uniform in (kappa1, s1).
+  for (const Box& b : boxes) {
+    const unsigned mask = b.mask & ~b.delegated;
+    if (mask == 0u) continue;
+    ParameterCell cell;
+    cell.sheet = b.sheet;
+    cell.lo = {b.k1c - b.hk, b.s1c - b.hs, s3[b.sheet].min};
+    cell.hi = {b.k1c + b.hk, b.s1c + b.hs, s3[b.sheet].max};
+    cell.weight = std::max(2.0 * b.hk, 1e-300) * std::max(2.0 * b.hs, 1e-300) *
+                  std::max(s3[b.sheet].width(), 1e-300);
     for (int c = 0; c < 4; ++c) {
-      if ((needy >> c) & 1u) case_cells[c] = std::move(leaves[c]);
+      if ((mask >> c) & 1u) cells[c].push_back(cell);
     }
-  }
-  // Feasible grid points, once every lazy evaluation is in.
-  std::vector<TangentFamily::Corner> case_corners[4];
-  for (int sheet = 0; sheet < 2; ++sheet) {
-    if (!sheet_problem[sheet].empty()) continue;
-    for (int i = 0; i < side; ++i) {
-      for (int j = 0; j < side; ++j) {
-        const Eval14& e = grid[at(sheet, i, j)];
-        if (e.status == Status::kOk) {
-          case_corners[e.grasp_case - 1].push_back(
-              {sheet, sec1.kappa.min + dk * i, sec1.length.min + ds * j});
-        }
-      }
-    }
-  }
-  for (int c = 0; c < 4; ++c) {
-    case_corners[c].insert(case_corners[c].end(), refined_corners[c].begin(),
-                           refined_corners[c].end());
   }
   for (int c = 0; c < 4; ++c) {
     CaseReport report;
     report.grasp_case = c + 1;
-    const CaseStats& st = stats[c];
-    std::vector<ParameterCell>& cells = case_cells[c];
-    std::vector<TangentFamily::Corner>& corners = case_corners[c];
-    if (corners.empty() && !cells.empty()) {
-      // No grid point is feasible but some cells may be: look inside them.
+    CaseStats& st = stats[c];
+    std::vector<TangentFamily::Corner>& pts = corners[c];
+    if (pts.empty() && !cells[c].empty()) {
+      // Cells the bounds could not exclude, at the finest level: look inside them.
+      st.unresolved = static_cast<int>(cells[c].size());
       std::mt19937_64 rng(0x9e3779b97f4a7c15ull + static_cast<unsigned>(c));
       std::uniform_real_distribution<double> unit(0.0, 1.0);
-      const int tries = std::min<int>(128, 4 * static_cast<int>(cells.size()));
-      for (int t = 0; t < tries && corners.empty(); ++t) {
-        const ParameterCell& cell = cells[static_cast<size_t>(t) % cells.size()];
+      const int tries = std::min<int>(128, 4 * static_cast<int>(cells[c].size()));
+      for (int t = 0; t < tries && pts.empty(); ++t) {
+        const ParameterCell& cell = cells[c][static_cast<size_t>(t) % cells[c].size()];
         const double k1 = cell.lo[0] + unit(rng) * (cell.hi[0] - cell.lo[0]);
         const double s1 = cell.lo[1] + unit(rng) * (cell.hi[1] - cell.lo[1]);
         const Eval14 e = evaluate14(*arm, cir, k1, s1, cell.sheet == 0 ? 1.0 : -1.0, o.tolerance);
-        if (e.status == Status::kOk && e.grasp_case == c + 1) {
-          corners.push_back({cell.sheet, k1, s1});
-        }
+        if (e.status == Status::kOk && e.grasp_case == c + 1) pts.push_back({cell.sheet, k1, s1});
       }
     }
-    if (!corners.empty()) {
-      if (cells.empty()) {  // a degenerate (zero-width) box: the points are the family
-        for (const auto& corner : corners) {
+    if (!pts.empty()) {
+      if (cells[c].empty()) {  // only where rounding kept no cell: the points are the family
+        for (const auto& pt : pts) {
           ParameterCell cell;
-          cell.sheet = corner.sheet;
-          cell.lo = {corner.k1, corner.s1, s3[corner.sheet].min};
-          cell.hi = {corner.k1, corner.s1, s3[corner.sheet].max};
-          cells.push_back(cell);
+          cell.sheet = pt.sheet;
+          cell.lo = {pt.k1, pt.s1, s3[pt.sheet].min};
+          cell.hi = {pt.k1, pt.s1, s3[pt.sheet].max};
+          cells[c].push_back(cell);
         }
       }
       report.feasible = true;
       report.families.push_back(std::make_shared<TangentFamily>(
-          c + 1, arm, cir, o, s3, std::move(cells), std::move(corners)));
+          c + 1, arm, cir, o, s3, std::move(cells[c]), std::move(pts)));
     } else if (!sheet_problem[0].empty() && !sheet_problem[1].empty()) {
       report.reason =
           "clockwise wrap: " + sheet_problem[0] + "; counter-clockwise wrap: " + sheet_problem[1];
+    } else if (st.unresolved > 0) {
+      report.reason = "unresolved: no configuration found in " + std::to_string(st.unresolved) +
+                      " cells of (kappa1, s1) that the bounds could not exclude (refine_depth " +
+                      std::to_string(o.refine_depth) + ", refine_budget " +
+                      std::to_string(o.refine_budget) + ")";
     } else if (st.classified == 0) {
-      report.reason = "out of reach: no (kappa1, s1) on the " + std::to_string(side) + "x" +
-                      std::to_string(side) +
-                      " grid gives a section-2 circle with this case's tangencies" +
-                      (inside > 0 ? " (section 1 can end inside the object circle)" : "");
+      report.reason =
+          std::string("out of reach: no (kappa1, s1) in section 1's range gives a section-2 ") +
+          "circle with this case's tangencies" +
+          (any_inside ? " (section 1 can end inside the object circle)" : "");
     } else if (st.kappa_ok == 0) {
       report.reason = "curvature out of range: this case needs kappa2 in " +
                       interval(st.k2_lo, st.k2_hi) + " 1/m over section 1's range, section 2 " +
@@ -663,7 +762,7 @@ void solveTangentCases(const std::shared_ptr<const Arm>& arm, const ObjectCircle
                       interval(st.s2_lo, st.s2_hi) + " m, section 2 allows " +
                       interval(sec2.length);
     } else {
-      report.reason = "coupled kappa-length limits exclude every solution on the grid";
+      report.reason = "coupled kappa-length limits exclude every solution";
     }
     set->cases.push_back(std::move(report));
   }

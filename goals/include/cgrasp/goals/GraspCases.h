@@ -19,17 +19,17 @@
 ///   kappa1 kappa2 <= 0, C2-C3 external iff kappa2 kappa3 <= 0 (a straight section, the
 ///   limit of both, counts as external); internal C1-C2 also needs C1 to contain C2
 ///   (|kappa1| <= |kappa2|), otherwise the point is in no case. The paper's "two
-///   solutions per (kappa1, kappa2)" are two values of s1 here. Set-up evaluates a
-///   (G+1) x (G+1) grid of (kappa1, s1); a cell is active when its corners are of the
-///   case (or disagree on the case) and the hull of their kappa2 and s2 meets section
-///   2's ranges. Sampling is uniform over the feasible set within the active cells (by
-///   rejection); a case is feasible once a feasible point is found (a grid corner, or a
-///   search inside active cells). A case no grid point satisfies is refined: every cell
-///   whose corner hulls (widened by refine_margin of their spread), or a corner ending
-///   inside the circle, leave room for it is split into quadrants breadth first (up to
-///   refine_depth levels, refine_budget evaluations), and the cells left standing replace
-///   that case's grid cells. Features finer than that can still be missed: raise
-///   GraspOptions::family_grid or refine_depth.
+///   solutions per (kappa1, kappa2)" are two values of s1 here. Set-up is a branch and
+///   bound over cells of (kappa1, s1): each cell is evaluated exactly at its centre and
+///   given sound bounds of kappa2 and s2 over the whole cell (from how far section 1's
+///   tip and normal can move in it), which exclude the cases whose curvature signs,
+///   kappa2 range or s2 range it cannot meet. Cells are split, breadth first, while a case
+///   they may hold has no feasible point yet, and down to `cover_depth` for every case.
+///   A case is infeasible when the bounds exclude it from every cell: a proof, not a
+///   sampling. Only a feasible set that the bounds cannot exclude from cells of the finest
+///   level (`refine_depth`, or where `refine_budget` runs out) and that holds no centre
+///   and no random point of them is reported "unresolved". Sampling is uniform over the
+///   feasible set within the case's cells (by rejection); their union contains it all.
 /// - Cases 5-6: kappa1 from the formula at the base (one per wrap direction), s2 and s3
 ///   free with s2 + s3 in [a pi r, 2 pi r]: each circle solution is a 2-D family over
 ///   (s2, s3); its representative takes the middle of the feasible s2, then of s3.
@@ -50,15 +50,14 @@ namespace cgrasp {
 
 struct GraspOptions {
   double wrap = 1.0;         ///< a in (0, 2]: arm on the object circle >= a pi r
-  int family_grid = 12;      ///< G: set-up grid of cases 1-4 is (G+1)^2 points of (kappa1, s1)
+  int family_grid = 2;       ///< cases 1-4: set-up starts from G x G cells of (kappa1, s1)
   double tolerance = 1e-12;  ///< slack of the range checks (Arm::admits)
-  /// Cases 1-4 that no grid point satisfies: levels of quadtree refinement of the cells
-  /// that could hold feasible points (0: none), the cap on its closed-form evaluations,
-  /// and the margin (fraction of the corners' spread) by which a cell's kappa2 and s2
-  /// hulls are widened before they are tested against section 2's ranges.
-  int refine_depth = 5;
+  /// Cases 1-4: the deepest level of cell splitting (cells of 1/(G 2^depth) of section
+  /// 1's ranges), the cap on cell evaluations, and the level down to which every case's
+  /// cells are split whether or not it has a point (tighter cells, cheaper sampling).
+  int refine_depth = 8;
   int refine_budget = 4000;
-  double refine_margin = 1.0;
+  int cover_depth = 2;
 };
 
 /// The outcome of one case for one set of object circles.

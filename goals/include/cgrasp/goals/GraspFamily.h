@@ -59,15 +59,16 @@ class GraspFamily {
 
   /// True when construction found no feasible configuration.
   bool empty() const { return cells_.empty(); }
-  /// The cells sampling draws from; their union contains the whole family except, for
-  /// cases 1-4, parts thinner than the set-up grid (see GraspCases.h).
+  /// The cells sampling draws from; their union contains the whole family (for cases 1-4,
+  /// by the set-up's bounds: see GraspCases.h).
   const std::vector<ParameterCell>& cells() const { return cells_; }
 
   /// A configuration drawn uniformly (in parameter measure) from the family, by
   /// rejection inside the cells. False after `max_tries` rejections or when empty.
   bool sample(std::mt19937_64& rng, GraspConfiguration* out, int max_tries = 256) const;
   /// A representative configuration: the centre of the family's feasible parameters
-  /// for cases 5-10, a feasible grid point near the centre for cases 1-4.
+  /// for cases 5-10, for cases 1-4 the feasible point found at set-up nearest the centroid of
+  /// all found.
   virtual GraspConfiguration representative() const = 0;
   /// Up to k configurations spread over the family (farthest-point selection among
   /// deterministic samples, the representative first); fewer only if the family has
