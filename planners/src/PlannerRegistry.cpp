@@ -57,6 +57,20 @@ PlannerAllocator stock() {
       [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr { return std::make_shared<P>(si); };
 }
 
+// BIT* and ABIT* of OMPL 1.5.2 prune the start and the goal of a direct start-goal solution
+// when there are several goals and the heuristic is exact for it, then dereference them
+// (segfault in BITstar::bestPathFromGoalToStart; ompl/ompl#949, fixed by #1070 after 1.5.2).
+// Grasp problems have both, so graph pruning starts off here; `--param use_graph_pruning=1` turns
+// it on.
+template <class P>
+PlannerAllocator informedTree() {
+  return [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr {
+    auto planner = std::make_shared<P>(si);
+    planner->setPruning(false);
+    return planner;
+  };
+}
+
 std::string join(const std::vector<std::string>& names) {
   std::ostringstream os;
   for (size_t i = 0; i < names.size(); ++i) os << (i ? ", " : "") << names[i];
@@ -81,8 +95,8 @@ PlannerRegistry::PlannerRegistry() {
   add("TRRT", stock<og::TRRT>());
   add("BiTRRT", stock<og::BiTRRT>());
   add("pRRT", stock<og::pRRT>());
-  add("BITstar", stock<og::BITstar>());
-  add("ABITstar", stock<og::ABITstar>());
+  add("BITstar", informedTree<og::BITstar>());
+  add("ABITstar", informedTree<og::ABITstar>());
   add("AITstar", stock<og::AITstar>());
   add("PRM", stock<og::PRM>());
   add("PRMstar", stock<og::PRMstar>());

@@ -115,6 +115,31 @@ TEST_CASE("stock planners plan the same problems through the same API") {
   }
 }
 
+TEST_CASE("BIT* survives a direct start-goal solution among several goals") {
+  // Scene 25 of `cgrasp generate --seed 1 --obstacles 1-4`: stock BIT* of OMPL 1.5.2 prunes
+  // the start and goal of its direct solution and segfaults (ompl/ompl#949); the registry's
+  // BIT* and ABIT* start with graph pruning off (use_graph_pruning=0).
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const Scene scene = parseScene(R"(arm: octarm
+start: {kappa: [-0.7846573345, 3.658636292, 3.793074507], length: [0.4088246333, 0.4007891645, 0.386545977]}
+wrap: 0.5
+squeeze: 0
+target: target
+objects:
+  - {id: target, polygon: [[-0.2003120001, 0.5383809355], [-0.3572733144, 0.5283473943], [-0.4177736901, 0.4718592742], [-0.4314374158, 0.3464452932], [-0.2871639656, 0.2366077531], [-0.19798087, 0.2638424358], [-0.1039127576, 0.3774008791]]}
+  - {id: obstacle1, polygon: [[0.479612803, 0.5014193478], [0.4990916289, 0.4493588903], [0.5511520864, 0.4688377161], [0.5316732606, 0.5208981737]]})",
+                                 "clutter_025.yaml", ".");
+  GraspProblem problem(scene);
+  REQUIRE(problem.feasible());
+  for (const char* planner : {"BITstar", "ABITstar"}) {
+    INFO(planner);
+    PlanRequest request;
+    request.planner = planner;
+    request.time = 0.2;
+    checkResult(scene, planGrasp(problem, request));
+  }
+}
+
 TEST_CASE("RAMP plans to a grasp in open and lightly cluttered scenes") {
   // RAMP is weaker than the tree planners where the only detour passes close to the
   // target (docs/BENCHMARKS.md has its success rates); these scenes it must solve.
