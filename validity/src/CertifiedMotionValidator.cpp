@@ -31,11 +31,18 @@ CertifiedMotionValidator::CertifiedMotionValidator(const ob::SpaceInformationPtr
 
 MotionCertificate CertifiedMotionValidator::certify(const Configuration& a,
                                                     const Configuration& b) const {
+  return certify(a, b, false);
+}
+
+MotionCertificate CertifiedMotionValidator::certify(const Configuration& a, const Configuration& b,
+                                                    bool end_checked) const {
   MotionCertificate cert;
   const CollisionChecker& checker = *checker_;
   // The end first: most invalid motions end in an invalid state (OMPL does the same).
-  cert.checks = 1;
-  if (!checker.isValid(b)) return cert;
+  if (!end_checked) {
+    cert.checks = 1;
+    if (!checker.isValid(b)) return cert;
+  }
   if (!checker.withinLimits(a)) return cert;
   auto accept = [&cert] {
     cert.valid = true;
@@ -105,13 +112,17 @@ void CertifiedMotionValidator::count(bool valid) const {
 }
 
 bool CertifiedMotionValidator::rejectQuickly(const Configuration& a, const Configuration& b) const {
-  // Evenly spaced states a few centimetres of backbone motion apart: any invalid one
-  // proves the motion invalid for the price of a validity check, where certification
-  // would step through margins up to the contact.
+  // Evenly spaced states at most 2 cm of backbone motion apart (a power of two of them, up
+  // to 16): any invalid one proves the motion invalid for the price of a validity check,
+  // where certification would step through margins up to the contact. Visited by
+  // bisection, midpoint first, as collisions sit inside motions, not at their ends.
   const double total = displacementBound(a, b);
-  const int samples = std::min(16, static_cast<int>(std::ceil(total / 0.02)));
-  for (int k = 1; k < samples; ++k) {
-    if (!checker_->isValid(interpolate(a, b, static_cast<double>(k) / samples))) return true;
+  int samples = 1;
+  while (samples < 16 && samples * 0.02 < total) samples *= 2;
+  for (int stride = samples / 2; stride >= 1; stride /= 2) {
+    for (int k = stride; k < samples; k += 2 * stride) {
+      if (!checker_->isValid(interpolate(a, b, static_cast<double>(k) / samples))) return true;
+    }
   }
   return false;
 }
@@ -122,7 +133,7 @@ bool CertifiedMotionValidator::checkMotion(const ob::State* s1, const ob::State*
     count(false);
     return false;
   }
-  const MotionCertificate cert = certify(a, b);
+  const MotionCertificate cert = certify(a, b, true);
   count(cert.valid);
   return cert.valid;
 }

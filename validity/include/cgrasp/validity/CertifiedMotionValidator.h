@@ -96,6 +96,8 @@ class CertifiedMotionValidator : public ompl::base::MotionValidator {
 
  private:
   void count(bool valid) const;
+  /// certify(), skipping the end state's check when the caller has made it.
+  MotionCertificate certify(const Configuration& a, const Configuration& b, bool end_checked) const;
   /// True when a coarse sample of the motion already holds an invalid state.
   bool rejectQuickly(const Configuration& a, const Configuration& b) const;
 
