@@ -1,0 +1,85 @@
+// Planning time per solve, in process, without OMPL's benchmark harness: the harness runs
+// every solve under a termination condition evaluated by a helper thread that sleeps in
+// 1 ms slices and is joined when the solve returns, so any solve longer than that thread's
+// first evaluation is recorded at about 1.2 ms or more (docs/BENCHMARKS.md). Here each
+// solve gets a termination condition checked inline, and the planners are timed on the
+// same 100 generated clutter scenes (`cgrasp generate --seed 1 --obstacles 1-4`), one
+// solve per iteration cycling through the scenes, with the same checker and goal.
+#include <benchmark/benchmark.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <memory>
+#include <vector>
+
+#include "cgrasp/kinematics/ArmFile.h"
+#include "cgrasp/planners/GraspProblem.h"
+#include "cgrasp/planners/PlannerRegistry.h"
+#include "cgrasp/planners/SceneGenerator.h"
+
+using namespace cgrasp;
+
+namespace {
+
+struct Prepared {
+  std::shared_ptr<GraspProblem> problem;
+  ompl::base::PlannerPtr planner;
+};
+
+std::vector<Prepared> prepare(const std::string& planner) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  ompl::RNG::setSeed(7);
+  SceneGeneratorOptions options;
+  options.seed = 1;
+  std::vector<Prepared> out;
+  for (const auto& g : generateScenes(loadArm("octarm"), 100, options)) {
+    GraspProblemOptions po;
+    po.count_checks = true;
+    auto problem = std::make_shared<GraspProblem>(g.scene, po);
+    if (!problem->feasible()) continue;
+    auto ss = problem->simpleSetup();
+    auto p = PlannerRegistry::instance().allocate(planner, ss->getSpaceInformation());
+    ss->setPlanner(p);
+    ss->setup();
+    out.push_back({problem, p});
+  }
+  return out;
+}
+
+void solveEach(benchmark::State& state, const std::string& planner) {
+  const auto problems = prepare(planner);
+  size_t i = 0, solved = 0, runs = 0;
+  std::uint64_t checks = 0;
+  for (auto _ : state) {
+    const Prepared& p = problems[i++ % problems.size()];
+    p.problem->simpleSetup()->clear();
+    const std::uint64_t before = p.problem->counter()->count();
+    const auto ptc = ompl::base::timedPlannerTerminationCondition(1.0);
+    solved += p.planner->solve(ptc) == ompl::base::PlannerStatus::EXACT_SOLUTION ? 1 : 0;
+    checks += p.problem->counter()->count() - before;
+    ++runs;
+  }
+  state.counters["solved"] = static_cast<double>(solved) / static_cast<double>(runs);
+  state.counters["checks"] = static_cast<double>(checks) / static_cast<double>(runs);
+}
+
+}  // namespace
+
+static void BM_Clutter_GraspConnect(benchmark::State& state) {
+  solveEach(state, "GraspConnect");
+}
+BENCHMARK(BM_Clutter_GraspConnect)->Unit(benchmark::kMicrosecond);
+static void BM_Clutter_RRTConnect(benchmark::State& state) {
+  solveEach(state, "RRTConnect");
+}
+BENCHMARK(BM_Clutter_RRTConnect)->Unit(benchmark::kMicrosecond);
+static void BM_Clutter_BiEST(benchmark::State& state) {
+  solveEach(state, "BiEST");
+}
+BENCHMARK(BM_Clutter_BiEST)->Unit(benchmark::kMicrosecond);
+static void BM_Clutter_LBKPIECE1(benchmark::State& state) {
+  solveEach(state, "LBKPIECE1");
+}
+BENCHMARK(BM_Clutter_LBKPIECE1)->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();
