@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/kinematics/detail/YamlReader.h"
 
 namespace cgrasp {
 
@@ -36,17 +37,12 @@ sections:            # base first; paper, Sec. VI, converted from cm to m
     length_rate: 0.02
 )";
 
-class ArmParser {
+class ArmParser : private detail::YamlReader {
  public:
-  explicit ArmParser(std::string source) : source_(std::move(source)) {}
+  explicit ArmParser(std::string source) : YamlReader(std::move(source)) {}
 
   Arm parse(const std::string& text) {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      fail("", "malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-    }
+    const YAML::Node root = load(text);
     if (!root.IsMap()) fail("", "expected a mapping with 'name' and 'sections'");
     checkKeys(root, "", {"name", "sections"});
     std::string name = "arm";
@@ -62,42 +58,11 @@ class ArmParser {
     try {
       return Arm(name, std::move(specs));
     } catch (const InputError& e) {
-      throw InputError(source_ + ": " + e.what());
+      throw InputError(source() + ": " + e.what());
     }
   }
 
  private:
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throw InputError(source_ + ": " + (key.empty() ? "" : key + ": ") + problem);
-  }
-
-  void checkKeys(const YAML::Node& map, const std::string& where, std::set<std::string> allowed) {
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) {
-        fail(where.empty() ? key : where + "." + key, "unknown key");
-      }
-    }
-  }
-
-  std::string scalar(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(key, "expected a string");
-    return node.as<std::string>();
-  }
-
-  double number(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(key, "expected a number");
-    double value = 0.0;
-    const std::string text = node.as<std::string>();
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, "expected a number, got '" + text + "'");
-    }
-    if (!std::isfinite(value)) fail(key, "expected a finite number, got '" + text + "'");
-    return value;
-  }
-
   Range range(const YAML::Node& node, const std::string& key) const {
     if (!node.IsSequence() || node.size() != 2) fail(key, "expected [min, max]");
     Range r{number(node[0], key + "[0]"), number(node[1], key + "[1]")};
@@ -144,8 +109,6 @@ class ArmParser {
     }
     return spec;
   }
-
-  std::string source_;
 };
 
 }  // namespace

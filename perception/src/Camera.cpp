@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/kinematics/detail/YamlReader.h"
 
 namespace cgrasp::perception {
 
@@ -20,22 +21,17 @@ std::string num(double v) {
   return os.str();
 }
 
-class CameraParser {
+class CameraParser : private detail::YamlReader {
  public:
-  explicit CameraParser(std::string source) : source_(std::move(source)) {}
+  explicit CameraParser(std::string source) : YamlReader(std::move(source)) {}
 
   CameraModel parse(const std::string& text) {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      fail("", "malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-    }
+    const YAML::Node root = load(text);
     if (!root.IsMap()) fail("", "expected a mapping with width, height, intrinsics, extrinsics");
     checkKeys(root, "",
               {"width", "height", "intrinsics", "extrinsics", "depth_scale", "depth_range"});
     CameraModel c;
-    c.source = source_;
+    c.source = source();
     c.width = integer(required(root, "width", ""), "width");
     c.height = integer(required(root, "height", ""), "height");
     const YAML::Node in = required(root, "intrinsics", "");
@@ -80,38 +76,6 @@ class CameraParser {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throw InputError(source_ + ": " + (key.empty() ? "" : key + ": ") + problem);
-  }
-
-  void checkKeys(const YAML::Node& map, const std::string& where,
-                 const std::set<std::string>& allowed) const {
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) fail(where.empty() ? key : where + "." + key, "unknown key");
-    }
-  }
-
-  YAML::Node required(const YAML::Node& map, const std::string& key,
-                      const std::string& where) const {
-    const YAML::Node n = map[key];
-    if (!n) fail(where.empty() ? key : where + "." + key, "missing");
-    return n;
-  }
-
-  double number(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(key, "expected a number");
-    const std::string text = node.as<std::string>();
-    double value = 0.0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, "expected a number, got '" + text + "'");
-    }
-    if (!std::isfinite(value)) fail(key, "expected a finite number, got '" + text + "'");
-    return value;
-  }
-
   int integer(const YAML::Node& node, const std::string& key) const {
     const double v = number(node, key);
     if (v != std::floor(v) || v < 1 || v > 32768) {
@@ -139,8 +103,6 @@ class CameraParser {
     }
     return m;
   }
-
-  std::string source_;
 };
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/kinematics/detail/YamlReader.h"
 
 namespace cgrasp {
 
@@ -52,22 +53,17 @@ std::string num(double v) {
   return os.str();
 }
 
-class SceneParser {
+class SceneParser : private detail::YamlReader {
  public:
   SceneParser(std::string source, std::string base_dir)
-      : source_(std::move(source)), base_dir_(std::move(base_dir)) {}
+      : YamlReader(std::move(source)), base_dir_(std::move(base_dir)) {}
 
   Scene parse(const std::string& text) {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      fail("", "malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-    }
+    const YAML::Node root = load(text);
     if (!root.IsMap()) fail("", "expected a mapping with arm, start, target and objects");
     checkKeys(root, "", {"arm", "start", "wrap", "squeeze", "target", "objects"});
     Scene scene(loadSceneArm(root["arm"] ? scalar(root["arm"], "arm") : "octarm"));
-    scene.source = source_;
+    scene.source = source();
     if (!root["start"]) fail("start", "missing");
     scene.start = start(root["start"], scene.arm);
     if (root["wrap"]) scene.wrap = number(root["wrap"], "wrap");
@@ -85,36 +81,6 @@ class SceneParser {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throw InputError(source_ + ": " + (key.empty() ? "" : key + ": ") + problem);
-  }
-
-  void checkKeys(const YAML::Node& map, const std::string& where,
-                 const std::set<std::string>& allowed) const {
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) fail(where.empty() ? key : where + "." + key, "unknown key");
-    }
-  }
-
-  std::string scalar(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(key, "expected a string");
-    return node.as<std::string>();
-  }
-
-  double number(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(key, "expected a number");
-    const std::string text = node.as<std::string>();
-    double value = 0.0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, "expected a number, got '" + text + "'");
-    }
-    if (!std::isfinite(value)) fail(key, "expected a finite number, got '" + text + "'");
-    return value;
-  }
-
   std::vector<double> numbers(const YAML::Node& node, const std::string& key) const {
     if (!node.IsSequence()) fail(key, "expected a list of numbers");
     std::vector<double> out;
@@ -208,7 +174,6 @@ class SceneParser {
                                 b["yaw"] ? number(b["yaw"], key + ".yaw") : 0.0);
   }
 
-  std::string source_;
   std::string base_dir_;
 };
 

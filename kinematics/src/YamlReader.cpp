@@ -1,0 +1,60 @@
+#include "cgrasp/kinematics/detail/YamlReader.h"
+
+#include <cmath>
+
+#include "cgrasp/kinematics/InputError.h"
+
+namespace cgrasp::detail {
+
+namespace {
+std::string joined(const std::string& where, const std::string& key) {
+  return where.empty() ? key : where + "." + key;
+}
+}  // namespace
+
+YAML::Node YamlReader::load(const std::string& text) const {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    fail("", "malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+void YamlReader::fail(const std::string& key, const std::string& problem) const {
+  throw InputError(source_ + ": " + (key.empty() ? "" : key + ": ") + problem);
+}
+
+void YamlReader::checkKeys(const YAML::Node& map, const std::string& where,
+                           const std::set<std::string>& allowed) const {
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    if (!allowed.count(key)) fail(joined(where, key), "unknown key");
+  }
+}
+
+YAML::Node YamlReader::required(const YAML::Node& map, const std::string& key,
+                                const std::string& where) const {
+  const YAML::Node n = map[key];
+  if (!n) fail(joined(where, key), "missing");
+  return n;
+}
+
+std::string YamlReader::scalar(const YAML::Node& node, const std::string& key) const {
+  if (!node.IsScalar()) fail(key, "expected a string");
+  return node.as<std::string>();
+}
+
+double YamlReader::number(const YAML::Node& node, const std::string& key) const {
+  if (!node.IsScalar()) fail(key, "expected a number");
+  const std::string text = node.as<std::string>();
+  double value = 0.0;
+  try {
+    value = node.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(key, "expected a number, got '" + text + "'");
+  }
+  if (!std::isfinite(value)) fail(key, "expected a finite number, got '" + text + "'");
+  return value;
+}
+
+}  // namespace cgrasp::detail
