@@ -320,8 +320,17 @@ CellProbe probeCell(const Arm& arm, const ObjectCircle& cir, double sigma, doubl
   }
   if (!outside || probe.centre.status < Status::kNoCase) return probe;
   if (!probe.centre.has_arc) {  // the cell's s2 bound needs the centre's section 2
-    probe.centre = evaluate14(arm, cir, k1c, s1c, sigma, tol, &geo, true);
-    if (!probe.centre.has_arc) return probe;
+    const PlanarPose p1{geo.p1, k1c * s1c};
+    const Eigen::Vector2d t1(geo.n1.y(), -geo.n1.x()), w = cir.center - geo.p1;
+    const double k2 = probe.centre.kappa2;
+    PlanarPose p2;
+    if (!completeArc(p1, t1, geo.n1, w, k2, cir.center, r, sigma, &probe.centre.s2, &p2)) {
+      return probe;
+    }
+    probe.centre.has_arc = true;
+    geo.m = geo.n1 - k2 * w;
+    geo.turn = p2.heading - p1.heading;
+    geo.chord = (p2.point - p1.point).norm();
   }
   const double k2c = probe.centre.kappa2;
   const double m_norm = geo.m.norm();
