@@ -155,7 +155,7 @@ struct Eval14 {
 // (the angle from n1 to section 2's end normal) and chord.
 struct Geometry14 {
   Eigen::Vector2d p1 = Eigen::Vector2d::Zero(), n1 = Eigen::Vector2d::Zero();
-  Eigen::Vector2d w = Eigen::Vector2d::Zero(), m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d m = Eigen::Vector2d::Zero();
   double turn = 0.0, chord = 0.0;
 };
 
@@ -190,7 +190,6 @@ Eval14 evaluate14(const Arm& arm, const ObjectCircle& cir, double k1, double s1,
     if (!completeArc(p1, t1, n1, w, k2, cir.center, cir.radius, sigma, &e.s2, &p2)) return e;
     e.has_arc = true;
     if (geo != nullptr) {
-      geo->w = w;
       geo->m = n1 - k2 * w;
       geo->turn = p2.heading - p1.heading;
       geo->chord = (p2.point - p1.point).norm();
@@ -238,15 +237,14 @@ unsigned caseMask(double k1_lo, double k1_hi, double k2_lo, double k2_hi, double
 struct CellProbe {
   Eval14 centre;
   unsigned mask = 0;
-  Status excluded = Status::kOk;  ///< the first test that emptied the mask
 };
 
 // The bounds follow from how far section 1's tip and normal can move over the cell of
 // half-widths (hk, hs): |dp1/ds1| = 1 and |dp1/dkappa1| <= s1^2 / 2, so p1 stays within
 // rho_p of the centre's; its heading kappa1 s1 moves by at most dtheta, and n1 by at most
-// that angle. Then, with w = c - p1 (|w| = d at the centre),
-//   kappa2 = 2 (w.n1 + sigma r) / (|w|^2 - r^2): numerator within 2 (rho_p + d rho_n),
-//   denominator within [(d - rho_p)^2, (d + rho_p)^2] - r^2;
+// that angle. Then, with w = c - p1 (|w| within d +- rho_p, d at the centre) and u = w / |w|
+// (within 2 rho_p / d of the centre's), kappa2 = 2 (w.n1 + sigma r) / (|w|^2 - r^2) is
+// bounded term by term in the split described below, then by the mean-value form;
 // section 2's end normal is m / |m| with m = n1 - kappa2 w, whose direction moves by at
 // most asin(x) <= x / sqrt(1 - x^2), x = rho_m / |m|; its turn delta (n1 to m) by that plus
 // dtheta, its chord |T - p1| (T = c + sigma r m / |m|) by rho_p + r times it, and
@@ -264,7 +262,6 @@ CellProbe probeCell(const Arm& arm, const ObjectCircle& cir, double sigma, doubl
   const double rho_p = hs + 0.5 * hk * s_far * s_far;
   const double d = (cir.center - geo.p1).norm();
   if (d + rho_p <= r) {  // section 1 ends inside the circle everywhere in the cell
-    probe.excluded = Status::kInside;
     return probe;
   }
   // kappa2 over the cell (unbounded where section 1 may end on the circle), cut to section 2's
@@ -310,12 +307,10 @@ CellProbe probeCell(const Arm& arm, const ObjectCircle& cir, double sigma, doubl
   k2_lo = std::max(k2_lo, lo);
   k2_hi = std::min(k2_hi, hi);
   if (k2_lo > k2_hi) {
-    probe.excluded = Status::kKappa2;
     return probe;
   }
   probe.mask = caseMask(k1c - hk, k1c + hk, k2_lo, k2_hi, k3);
   if (probe.mask == 0u) {
-    probe.excluded = Status::kNoCase;
     return probe;
   }
   if (!outside || probe.centre.status < Status::kNoCase) return probe;
@@ -371,7 +366,6 @@ CellProbe probeCell(const Arm& arm, const ObjectCircle& cir, double sigma, doubl
   }
   if (!possible) {
     probe.mask = 0;
-    probe.excluded = Status::kLength2;
   }
   return probe;
 }
