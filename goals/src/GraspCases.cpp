@@ -579,7 +579,7 @@ void solveTangentCases(const std::shared_ptr<const Arm>& arm, const ObjectCircle
     float miss[4];  // how far the centre is from being a grasp of each case (when queued)
   };
   std::vector<Box> boxes;
-  boxes.reserve(static_cast<size_t>(8 * g * g + 64));
+  boxes.reserve(static_cast<size_t>(32 * g * g + 64));
   CaseStats stats[4];
   std::vector<TangentFamily::Corner> corners[4];
   std::vector<ParameterCell> cells[4];
@@ -627,11 +627,19 @@ void solveTangentCases(const std::shared_ptr<const Arm>& arm, const ObjectCircle
       if (((mask & ~found) >> c) & 1u) enqueue(boxes.size() - 1, c);
     }
   };
-  const double hk0 = 0.5 * sec1.kappa.width() / g, hs0 = 0.5 * sec1.length.width() / g;
+  // About g x g cells to start, shaped so that both sides widen the bounds alike: what a
+  // side adds to section 1's tip motion (rho_p) and, at a lever of 0.4 m, its turn.
+  const double s_max = sec1.length.max;
+  const double widen_k = sec1.kappa.width() * (0.5 * s_max * s_max + 0.4 * s_max);
+  const double widen_s = sec1.length.width() * (1.0 + 0.4 * sec1.kappa.maxAbs());
+  const double aspect = widen_k > 0.0 && widen_s > 0.0 ? std::sqrt(widen_k / widen_s) : 1.0;
+  const int gk = std::clamp(static_cast<int>(std::lround(g * aspect)), 1, 4 * g);
+  const int gs = std::clamp(static_cast<int>(std::lround(g / aspect)), 1, 4 * g);
+  const double hk0 = 0.5 * sec1.kappa.width() / gk, hs0 = 0.5 * sec1.length.width() / gs;
   for (int sheet = 0; sheet < 2; ++sheet) {
     if (!sheet_problem[sheet].empty()) continue;
-    for (int i = 0; i < g; ++i) {
-      for (int j = 0; j < g; ++j) {
+    for (int i = 0; i < gk; ++i) {
+      for (int j = 0; j < gs; ++j) {
         probe(sheet, 0, sec1.kappa.min + hk0 * (2 * i + 1), sec1.length.min + hs0 * (2 * j + 1),
               hk0, hs0, 0xfu);
       }

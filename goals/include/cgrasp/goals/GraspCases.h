@@ -50,7 +50,7 @@ namespace cgrasp {
 
 struct GraspOptions {
   double wrap = 1.0;         ///< a in (0, 2]: arm on the object circle >= a pi r
-  int family_grid = 2;       ///< cases 1-4: set-up starts from G x G cells of (kappa1, s1)
+  int family_grid = 2;       ///< cases 1-4: set-up starts from about G x G cells of (kappa1, s1)
   double tolerance = 1e-12;  ///< slack of the range checks (Arm::admits)
   /// Cases 1-4: the deepest level of cell splitting (cells of 1/(G 2^depth) of section
   /// 1's ranges), the cap on cell evaluations, and the level down to which every case's
