@@ -273,7 +273,8 @@ void addGraspsCommand(CLI::App& app, int* result) {
   cmd->add_option("--wrap", o->wrap, "Wrap coefficient a in (0, 2]")->capture_default_str();
   cmd->add_option("--per-case", o->per_case, "Configurations listed per family (cases 1-4)")
       ->capture_default_str();
-  cmd->add_option("--grid", o->grid, "Cases 1-4: set-up starts from about G x G cells of (kappa1, s1)")
+  cmd->add_option("--grid", o->grid,
+                  "Cases 1-4: set-up starts from about G x G cells of (kappa1, s1)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--svg", o->svg, "Draw one panel per case into this SVG file");
