@@ -74,20 +74,18 @@ std::vector<ObjectCircle> workspaceCircles() {
     out.push_back({Eigen::Vector2d(-0.8 + 1.6 * u(rng), 0.1 + 0.9 * u(rng)), 0.1 + 0.25 * u(rng)});
   return out;
 }
-static void BM_SolveOneCircleForward(benchmark::State& state) {
-  const auto circles = forwardCircles();
+static void solveCycling(benchmark::State& state, const std::vector<ObjectCircle>& circles) {
   const GraspOptions o = options();
   size_t i = 0;
   for (auto _ : state)
     benchmark::DoNotOptimize(solveGrasps(arm(), circles[i++ % circles.size()], o));
 }
+static void BM_SolveOneCircleForward(benchmark::State& state) {
+  solveCycling(state, forwardCircles());
+}
 BENCHMARK(BM_SolveOneCircleForward)->Unit(benchmark::kMicrosecond);
 static void BM_SolveOneCircleWorkspace(benchmark::State& state) {
-  const auto circles = workspaceCircles();
-  const GraspOptions o = options();
-  size_t i = 0;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(solveGrasps(arm(), circles[i++ % circles.size()], o));
+  solveCycling(state, workspaceCircles());
 }
 BENCHMARK(BM_SolveOneCircleWorkspace)->Unit(benchmark::kMicrosecond);
 

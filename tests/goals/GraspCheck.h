@@ -5,9 +5,22 @@
 #include <cmath>
 
 #include "cgrasp/goals/GraspCases.h"
+#include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
 
 namespace cgrasp::test {
+
+/// The OctArm with section 2 allowed to bend both ways (so cases 1 and 3 exist, and
+/// section 2's range contains a straight section).
+inline Arm twoWayArm() {
+  return parseArm(R"(name: two-way
+sections:
+  - {kappa: [-1.89, 2.28], length: [0.28, 0.42], radius: 0.045}
+  - {kappa: [-4.0, 4.0], length: [0.265, 0.44], radius: 0.035}
+  - {kappa: [-4.50, 8.08], length: [0.325, 0.535], radius: 0.025}
+)",
+                  "two-way");
+}
 
 constexpr double kPi = 3.14159265358979323846;
 

@@ -128,13 +128,6 @@ void checkCover(const Arm& arm, std::uint64_t seed, int circles, int* grasps_see
 TEST_CASE("cases 1-4: every brute-force grasp is in a feasible case and inside its cells") {
   int seen = 0;
   checkCover(loadArm("octarm"), 21, 40, &seen);
-  const Arm two_way = parseArm(R"(name: two-way
-sections:
-  - {kappa: [-1.89, 2.28], length: [0.28, 0.42], radius: 0.045}
-  - {kappa: [-4.0, 4.0], length: [0.265, 0.44], radius: 0.035}
-  - {kappa: [-4.50, 8.08], length: [0.325, 0.535], radius: 0.025}
-)",
-                               "two-way");
-  checkCover(two_way, 22, 20, &seen);
+  checkCover(test::twoWayArm(), 22, 20, &seen);
   CHECK(seen > 200);  // the brute force does find grasps to check
 }

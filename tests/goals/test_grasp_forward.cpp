@@ -13,17 +13,6 @@ using namespace cgrasp;
 
 namespace {
 
-// The OctArm with section 2 allowed to bend both ways (so cases 1 and 3 exist).
-Arm twoWayArm() {
-  return parseArm(R"(name: two-way
-sections:
-  - {kappa: [-1.89, 2.28], length: [0.28, 0.42], radius: 0.045}
-  - {kappa: [-4.0, 4.0], length: [0.265, 0.44], radius: 0.035}
-  - {kappa: [-4.50, 8.08], length: [0.325, 0.535], radius: 0.025}
-)",
-                  "two-way");
-}
-
 double draw(std::mt19937_64& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
@@ -94,7 +83,7 @@ TEST_CASE("forward brute force: OctArm cases 2 and 4 are never missed") {
 }
 
 TEST_CASE("forward brute force: cases 1 and 3 with section 2 bending both ways") {
-  const Arm arm = twoWayArm();
+  const Arm arm = test::twoWayArm();
   int n = 0;
   const std::string misses = forwardMisses(arm, -4.0, 0.0, 2000, 12, &n);
   INFO(misses);
