@@ -2,9 +2,12 @@
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include <algorithm>
+
+#include "cgrasp/state_spaces/ContinuumStateSpace.h"
 
 namespace cgrasp {
 
@@ -24,6 +27,11 @@ GraspConnect::GraspConnect(const ob::SpaceInformationPtr& si)
                              &GraspConnect::getDirectAttempts, "0:1:1000");
   declareParam<unsigned int>("via_attempts", this, &GraspConnect::setViaAttempts,
                              &GraspConnect::getViaAttempts, "0:1:1000");
+  declareParam<double>("uncurl", this, &GraspConnect::setUncurl, &GraspConnect::getUncurl,
+                       "0.:0.05:1.");
+  declareParam<double>("retract", this, &GraspConnect::setRetract, &GraspConnect::getRetract,
+                       "0.:0.05:1.");
+  declareParam<double>("tuck", this, &GraspConnect::setTuck, &GraspConnect::getTuck, "0.:0.05:1.");
   declareParam<double>("range", this, &GraspConnect::setRange, &GraspConnect::getRange,
                        "0.:0.01:10000.");
 }
@@ -39,6 +47,7 @@ void GraspConnect::setProblemDefinition(const ob::ProblemDefinitionPtr& pdef) {
 
 void GraspConnect::setup() {
   ob::Planner::setup();
+  continuum_ = dynamic_cast<const ContinuumStateSpace*>(si_->getStateSpace().get());
   sampler_ = si_->allocStateSampler();
   if (range_ > 0.0) search_->setRange(range_);
   search_->setName(getName() + ".search");
@@ -53,7 +62,12 @@ void GraspConnect::clear() {
 }
 
 void GraspConnect::freeGoals() {
-  for (auto& c : goals_) si_->freeState(c.state);
+  for (auto& c : goals_) {
+    si_->freeState(c.state);
+    for (PreGrasp* pre : {&c.approach, &c.tucked}) {
+      if (pre->state != nullptr) si_->freeState(pre->state);
+    }
+  }
   goals_.clear();
 }
 
@@ -62,20 +76,111 @@ void GraspConnect::collectGoals(const ob::State* start) {
   const auto* goal = pdef_->getGoal()->as<ob::GoalSampleableRegion>();
   const unsigned int n = std::min(goal->maxSampleCount(), kMaxGoalSamples);
   for (unsigned int i = 0; i < n; ++i) {
-    ob::State* g = si_->allocState();
+    Candidate c;
+    c.state = si_->allocState();
     // No validity check here: every motion check starts with its end state, so an
     // invalid goal costs no more than it would up front.
-    goal->sampleGoal(g);
-    goals_.push_back({g, si_->distance(start, g)});
+    goal->sampleGoal(c.state);
+    c.distance = si_->distance(start, c.state);
+    goals_.push_back(c);
   }
   std::sort(goals_.begin(), goals_.end(),
             [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
 }
 
-void GraspConnect::addSolution(const std::vector<const ob::State*>& states) {
+bool GraspConnect::wrapIsFree(const Candidate& goal, PreGrasp& pre, double curl, double retract) {
+  if (continuum_ == nullptr) return false;
+  if (pre.wrap < 0) {
+    pre.state = si_->allocState();
+    si_->copyState(pre.state, goal.state);
+    const int distal = continuum_->sectionCount() - 1;
+    continuum_->setKappa(pre.state, distal, curl * continuum_->kappa(goal.state, distal));
+    const double s = continuum_->length(goal.state, distal);
+    const double s_min = continuum_->arm().section(distal).length.min;
+    continuum_->setLength(pre.state, distal, s - retract * (s - s_min));
+    si_->enforceBounds(pre.state);  // a range that excludes the relaxed value stops short
+    // The end first, as every motion check does: an invalid grasp has no free wrap.
+    pre.wrap = si_->distance(pre.state, goal.state) > 0.0 && si_->isValid(pre.state) &&
+                       si_->checkMotion(pre.state, goal.state)
+                   ? 1
+                   : 0;
+  }
+  return pre.wrap == 1;
+}
+
+bool GraspConnect::approachIsFree(Candidate& goal) {
+  return uncurl_ > 0.0 && wrapIsFree(goal, goal.approach, 1.0 - uncurl_, retract_);
+}
+
+const ob::State* GraspConnect::approachEnd(Candidate& goal) {
+  return approachIsFree(goal) ? goal.approach.state : goal.state;
+}
+
+void GraspConnect::addSolution(std::vector<const ob::State*> states, const Candidate& goal) {
+  if (states.back() == goal.approach.state || states.back() == goal.tucked.state) {
+    states.push_back(goal.state);
+  }
   auto path = std::make_shared<og::PathGeometric>(si_);
   for (const ob::State* s : states) path->append(s);
   pdef_->addSolutionPath(path, false, 0.0, getName());
+}
+
+ob::PlannerStatus GraspConnect::search(const ob::State* start,
+                                       const ob::PlannerTerminationCondition& ptc) {
+  // The goal tree grows from each goal's approach end; its index says which goal it is.
+  auto roots = std::make_shared<ob::GoalStates>(si_);
+  for (auto& g : goals_) {
+    if (ptc) return ob::PlannerStatus::TIMEOUT;
+    roots->addState(approachEnd(g));
+  }
+  auto problem = std::make_shared<ob::ProblemDefinition>(si_);
+  problem->addStartState(start);
+  problem->setGoal(roots);
+  search_->clear();
+  search_->setProblemDefinition(problem);
+  const ob::PlannerStatus status = search_->solve(ptc);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) return status;
+  auto& path = *problem->getSolutionPath()->as<og::PathGeometric>();
+  const ob::State* end = path.getState(path.getStateCount() - 1);
+  size_t root = 0;
+  double nearest = si_->distance(end, roots->getState(0));
+  for (size_t i = 1; i < roots->getStateCount(); ++i) {
+    const double d = si_->distance(end, roots->getState(static_cast<unsigned int>(i)));
+    if (d < nearest) {
+      nearest = d;
+      root = i;
+    }
+  }
+  std::vector<const ob::State*> states(path.getStates().begin(), path.getStates().end());
+  const Candidate& goal = goals_[root];
+  // The tree holds a copy of the root: end on the candidate's own state.
+  states.back() = goal.approach.wrap == 1 ? goal.approach.state : goal.state;
+  addSolution(states, goal);
+  return status;
+}
+
+bool GraspConnect::reachDirectly(const ob::State* start, Candidate& g, ob::State* tuck) {
+  // Approach and wrap; straight; tuck, carry and wrap.
+  if (approachIsFree(g) && si_->checkMotion(start, g.approach.state)) {
+    addSolution({start, g.approach.state}, g);
+    return true;
+  }
+  if (si_->checkMotion(start, g.state)) {
+    addSolution({start, g.state}, g);
+    return true;
+  }
+  if (!(tuck_ > 0.0) || !wrapIsFree(g, g.tucked, tuck_, 1.0)) return false;
+  // The tuck keeps the start's proximal sections and takes the tucked distal one.
+  const int distal = continuum_->sectionCount() - 1;
+  si_->copyState(tuck, start);
+  continuum_->setKappa(tuck, distal, continuum_->kappa(g.tucked.state, distal));
+  continuum_->setLength(tuck, distal, continuum_->length(g.tucked.state, distal));
+  if (!si_->isValid(tuck) || !si_->checkMotion(tuck, g.tucked.state) ||
+      !si_->checkMotion(start, tuck)) {
+    return false;
+  }
+  addSolution({start, tuck, g.tucked.state}, g);
+  return true;
 }
 
 ob::PlannerStatus GraspConnect::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -87,39 +192,44 @@ ob::PlannerStatus GraspConnect::solve(const ob::PlannerTerminationCondition& ptc
   collectGoals(start);
   if (goals_.empty()) return ob::PlannerStatus::INVALID_GOAL;
 
-  // 1. Straight to the nearest goals.
+  // 1. To the nearest goals.
   const size_t direct = std::min<size_t>(direct_attempts_, goals_.size());
-  for (size_t i = 0; i < direct && !ptc; ++i) {
-    if (si_->checkMotion(start, goals_[i].state)) {
-      addSolution({start, goals_[i].state});
-      last_phase_ = 1;
-      return ob::PlannerStatus::EXACT_SOLUTION;
-    }
+  ob::State* tuck = si_->allocState();
+  bool reached = false;
+  for (size_t i = 0; i < direct && !ptc && !reached; ++i)
+    reached = reachDirectly(start, goals_[i], tuck);
+  si_->freeState(tuck);
+  if (reached) {
+    last_phase_ = 1;
+    return ob::PlannerStatus::EXACT_SOLUTION;
   }
 
   // 2. One via configuration, near the midpoint towards one of the nearest goals.
   ob::State* via = si_->allocState();
   ob::State* mid = si_->allocState();
   const size_t near = std::max<size_t>(1, std::min<size_t>(4, goals_.size()));
-  for (unsigned int k = 0; k < via_attempts_ && !ptc; ++k) {
-    const Candidate& g = goals_[k % near];
-    si_->getStateSpace()->interpolate(start, g.state, 0.5, mid);
-    sampler_->sampleUniformNear(via, mid, g.distance * (0.25 + 0.75 * (k + 1.0) / via_attempts_));
+  bool found = false;
+  for (unsigned int k = 0; k < via_attempts_ && !ptc && !found; ++k) {
+    Candidate& g = goals_[k % near];
+    const ob::State* end = approachEnd(g);
+    si_->getStateSpace()->interpolate(start, end, 0.5, mid);
+    const double spread = si_->distance(start, end) * (0.25 + 0.75 * (k + 1.0) / via_attempts_);
+    sampler_->sampleUniformNear(via, mid, spread);
     si_->enforceBounds(via);
-    if (!si_->isValid(via) || !si_->checkMotion(via, g.state) || !si_->checkMotion(start, via)) {
-      continue;
+    if (si_->isValid(via) && si_->checkMotion(via, end) && si_->checkMotion(start, via)) {
+      addSolution({start, via, end}, g);
+      found = true;
     }
-    addSolution({start, via, g.state});
-    si_->freeState(via);
-    si_->freeState(mid);
-    last_phase_ = 2;
-    return ob::PlannerStatus::EXACT_SOLUTION;
   }
   si_->freeState(via);
   si_->freeState(mid);
+  if (found) {
+    last_phase_ = 2;
+    return ob::PlannerStatus::EXACT_SOLUTION;
+  }
 
-  // 3. Bidirectional search; RRT-Connect draws its goal roots from the same region.
-  const ob::PlannerStatus status = search_->solve(ptc);
+  // 3. Bidirectional search to the approach ends.
+  const ob::PlannerStatus status = search(start, ptc);
   if (status == ob::PlannerStatus::EXACT_SOLUTION) last_phase_ = 3;
   return status;
 }

@@ -6,6 +6,7 @@
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/MotionBounds.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
+#include "cgrasp/planners/GraspConnect.h"
 #include "cgrasp/planners/GraspPlanning.h"
 #include "cgrasp/planners/SceneGenerator.h"
 #include "cgrasp/validity/ExactPlanarChecker.h"
@@ -69,6 +70,35 @@ TEST_CASE("the paper's operations are planned to a grasp, certified and densely 
     REQUIRE(problem.feasible());
     checkResult(scene, planGrasp(problem, PlanRequest{}));
   }
+}
+
+TEST_CASE("GraspConnect tucks, approaches and wraps past the obstacles of operation 2") {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const Scene scene = loadScene(kScenes + "op2_avoid_two.yaml");
+  GraspProblem problem(scene);
+  REQUIRE(problem.feasible());
+  const auto& ss = problem.simpleSetup();
+  auto planner = std::make_shared<GraspConnect>(ss->getSpaceInformation());
+  ss->setPlanner(planner);
+  ss->setup();
+  // Every straight approach, to a grasp or to its pre-grasp, sweeps section 3 through the
+  // can; tucking section 3 in first clears it, with no search.
+  REQUIRE(ss->solve(1.0) == ompl::base::PlannerStatus::EXACT_SOLUTION);
+  CHECK(planner->lastPhase() == 1);
+  std::vector<Configuration> path;
+  for (const ompl::base::State* s : ss->getSolutionPath().getStates()) {
+    path.push_back(problem.space()->configuration(s));
+  }
+  REQUIRE(path.size() == 4);
+  // start -> tuck and pre-grasp -> grasp move section 3 alone; the middle motion carries
+  // the tucked section 3 (at its shortest) to the grasp's proximal sections.
+  for (size_t k : {size_t{0}, size_t{2}}) {
+    CHECK((path[k].kappa.head(2) - path[k + 1].kappa.head(2)).norm() == 0.0);
+    CHECK((path[k].length.head(2) - path[k + 1].length.head(2)).norm() == 0.0);
+  }
+  CHECK(path[1].length[2] == scene.arm.section(2).length.min);
+  CHECK(denselyValid(scene, path));
+  CHECK(problem.goal()->isSatisfied(ss->getSolutionPath().getStates().back()));
 }
 
 TEST_CASE("generated clutter scenes are feasible by construction and get planned") {

@@ -2,6 +2,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <catch2/catch.hpp>
+#include <optional>
 #include <random>
 #include <thread>
 
@@ -347,6 +348,113 @@ TEST_CASE("the approach to a grasp that touches the target terminates and is val
     REQUIRE(cert.valid);
     REQUIRE(cert.checks < 2000);
   }
+}
+
+namespace {
+
+/// A grasp-like wrap: b's distal section touches a target that lies inside b's distal circle
+/// (the vertex nearest the arc's middle on the tube's inner surface); a is b with the
+/// distal section relaxed. With `poke` > 0, one vertex lies that far outside the shrunk
+/// circle instead, a little beyond b's distal tip, and a is b slightly less curled and
+/// longer, so that the sweep presses into that vertex by about `poke` while b clears it.
+struct WrapCase {
+  Scene scene;
+  Configuration a, b;
+};
+
+std::optional<WrapCase> makeWrapCase(std::mt19937& rng, double poke) {
+  const Arm arm = rng() % 3 == 0 ? test::curlyArm() : loadArm("octarm");
+  const SectionSpec& d = arm.section(2);
+  const double need = d.radius, beyond = 2.0 * need + 0.01;
+  Configuration b = test::randomConfiguration(arm, rng);
+  if (poke > 0.0) b.length[2] = test::uniform(rng, d.length.min, d.length.max - beyond - 0.1);
+  const PlanarPose base = planarTips(b)[2];
+  const SectionCircle circle = sectionCircle(base, b.kappa[2]);
+  const double reach = circle.radius() - need;
+  if (!(reach > 0.03) || !(reach < 1.0) || b.length[2] + beyond > 0.9 * M_PI * circle.radius()) {
+    return std::nullopt;
+  }
+  const Arc on_circle = Arc::fromHeading(base.point, base.heading, b.kappa[2], 10.0);
+  const Eigen::Vector2d at =
+      on_circle.pointAt(poke > 0.0 ? b.length[2] + beyond : 0.5 * b.length[2]);
+  const Eigen::Vector2d toward = (circle.center - at).normalized();
+  std::vector<Eigen::Vector2d> outline =
+      test::randomStar(rng, circle.center, 7, 0.3 * reach, 0.9 * reach);
+  size_t nearest = 0;
+  for (size_t k = 1; k < outline.size(); ++k) {
+    if ((outline[k] - at).norm() < (outline[nearest] - at).norm()) nearest = k;
+  }
+  outline[nearest] = at + (need - poke) * toward;
+  Scene scene(arm);
+  scene.objects.push_back(SceneObject::makePolygon("target", outline));
+  scene.target = "target";
+  scene.source = "wrap";
+  Configuration a = b;
+  if (poke > 0.0) {
+    // a's arc passes the vertex about 1.3-2 pokes further out (the gap of a less curled
+    // arc grows as (K - k) u^2 / 2), the sweep's gap shrinks towards b's, and the arc is
+    // long enough to reach the vertex for most of the way.
+    const double u = b.length[2] + beyond;
+    a.kappa[2] =
+        b.kappa[2] - std::copysign(2.0 * test::uniform(rng, 1.3, 2.0) * poke / (u * u), b.kappa[2]);
+    a.length[2] = u + 0.1;
+  } else {
+    a.kappa[2] = std::clamp(b.kappa[2] * test::uniform(rng, -0.5, 0.95), d.kappa.min, d.kappa.max);
+    a.length[2] = test::uniform(rng, d.length.min, d.length.max);
+  }
+  return WrapCase{scene, a, b};
+}
+
+}  // namespace
+
+TEST_CASE("a wrapping motion onto the target is certified in a few checks and stays clear") {
+  std::mt19937 rng(41);
+  int wraps = 0, pokes = 0;
+  long ours = 0, stepped = 0;  // checks: ours, and stepping towards the contact
+  for (int trial = 0; trial < 400; ++trial) {
+    const bool poke = trial % 2 == 1;
+    const std::optional<WrapCase> made = makeWrapCase(rng, poke ? 0.01 : 0.0);
+    if (!made) continue;
+    const WrapCase& w = *made;
+    auto exact = std::make_shared<ExactPlanarChecker>(w.scene);
+    if (!exact->isValid(w.a)) continue;
+    const Setup setup(exact);
+    const double f = setup.certified->options().target_forgiveness;
+    const MotionCertificate cert = setup.certified->certify(w.a, w.b);
+    const Margins worst = sampledWorst(*exact, w.a, w.b, 2000);
+    INFO("trial " << trial << ": " << cert.checks << " checks, worst target " << worst.target);
+    if (cert.valid) {
+      // Soundness, against dense sampling with the exact checker.
+      REQUIRE(worst.self >= -kContactTolerance);
+      REQUIRE(worst.target >= -f - kContactTolerance);
+    }
+    if (poke) {
+      // 1 cm out of the circle: the closed form must not apply; where the sweep presses
+      // the vertex deeper than the forgiveness, no certificate may pass it.
+      if (exact->isValid(w.b) && worst.target < -f) {
+        REQUIRE_FALSE(cert.valid);
+        ++pokes;
+      }
+      continue;
+    }
+    if (!exact->isValid(w.b) || worst.self < 0.0) continue;
+    // Inside the circle, the sweep never enters it: at most the rounding slack.
+    REQUIRE(worst.target >= -0.5 * f - kContactTolerance);
+    // The target drops out: the certification is the one of the same motion with the
+    // target far away, query for query.
+    REQUIRE(cert.valid);
+    Scene bare = w.scene;
+    bare.objects = {SceneObject::makeCircle("target", {5.0, 5.0}, 0.01)};
+    const Setup without(std::make_shared<ExactPlanarChecker>(bare));
+    REQUIRE(cert.checks == without.certified->certify(w.a, w.b).checks);
+    ours += cert.checks;
+    stepped += referenceCertify(*exact, w.a, w.b, setup.certified->options()).checks;
+    ++wraps;
+  }
+  REQUIRE(wraps > 60);
+  REQUIRE(pokes > 20);
+  INFO(ours << " checks, against " << stepped << " stepping towards the contact");
+  REQUIRE(3 * ours < stepped);
 }
 
 TEST_CASE("motion verdicts from two threads equal those from one") {

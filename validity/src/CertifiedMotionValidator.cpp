@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "cgrasp/kinematics/MotionBounds.h"
+#include "cgrasp/kinematics/PlanarKinematics.h"
 
 namespace cgrasp {
 
@@ -27,6 +29,66 @@ CertifiedMotionValidator::CertifiedMotionValidator(const ob::SpaceInformationPtr
       options_.max_checks < 1) {
     throw std::invalid_argument("CertifiedMotionValidator: invalid options");
   }
+  const Scene& scene = checker_->scene();
+  target_index_ = scene.targetIndex();
+  if (target_index_ >= 0) {
+    const SceneObject& target = scene.objects[static_cast<size_t>(target_index_)];
+    target_outline_ = target.outline();
+    if (target_outline_.empty()) {
+      target_center_ = target.center;
+      target_radius_ = target.radius;
+    }
+    const int n = scene.arm.sectionCount();
+    distal_need_ = scene.arm.section(n - 1).radius - scene.squeeze;
+  }
+}
+
+CertifiedMotionValidator::TargetClearance CertifiedMotionValidator::targetWithin(
+    const Eigen::Vector2d& center, double radius) const {
+  // The outline within the disk shrunk by the tube's need keeps the tube's target margin
+  // >= -excess outside the disk (the distance to the outline is at least |p - c| less the
+  // outline's reach from c). An excess up to f / 2 absorbs the rounding of a grasp that
+  // lies on the circle exactly.
+  const double reach = radius - distal_need_;
+  if (!(reach > 0.0)) return TargetClearance::None;
+  double excess = -reach;
+  if (target_outline_.empty()) {
+    excess = (target_center_ - center).norm() + target_radius_ - reach;
+  } else {
+    for (const Eigen::Vector2d& v : target_outline_)
+      excess = std::max(excess, (v - center).norm() - reach);
+  }
+  if (excess <= 0.0) return TargetClearance::Strict;
+  return excess <= 0.5 * options_.target_forgiveness ? TargetClearance::Forgiven
+                                                     : TargetClearance::None;
+}
+
+CertifiedMotionValidator::TargetClearance CertifiedMotionValidator::wrapClearance(
+    const Configuration& a, const Configuration& b) const {
+  if (target_index_ < 0) return TargetClearance::None;
+  const int n = a.sections();
+  if (!((a.phi.array() == 0.0).all() && (b.phi.array() == 0.0).all())) {
+    return TargetClearance::None;
+  }
+  for (int i = 0; i + 1 < n; ++i) {
+    if (a.kappa[i] != b.kappa[i] || a.length[i] != b.length[i]) return TargetClearance::None;
+  }
+  PlanarPose tips[kMaxSections + 1];
+  planarTips(a, tips);
+  const PlanarPose& base = tips[n - 1];
+  // The end curled furthest to each side bounds every intermediate arc on that side.
+  TargetClearance best = TargetClearance::None;
+  const double k_pos = std::max(a.kappa[n - 1], b.kappa[n - 1]);
+  const double k_neg = std::min(a.kappa[n - 1], b.kappa[n - 1]);
+  if (k_pos > 0.0) {
+    const SectionCircle circle = sectionCircle(base, k_pos);
+    best = std::max(best, targetWithin(circle.center, circle.radius()));
+  }
+  if (k_neg < 0.0) {
+    const SectionCircle circle = sectionCircle(base, k_neg);
+    best = std::max(best, targetWithin(circle.center, circle.radius()));
+  }
+  return best;
 }
 
 MotionCertificate CertifiedMotionValidator::certify(const Configuration& a,
@@ -44,6 +106,11 @@ MotionCertificate CertifiedMotionValidator::certify(const Configuration& a, cons
     if (!checker.isValid(b)) return cert;
   }
   if (!checker.withinLimits(a)) return cert;
+  // A wrapping motion keeps the distal section off the target (file comment) and moves no
+  // other section: the target is not looked at (a cap of -inf skips it).
+  const TargetClearance clearance = wrapClearance(a, b);
+  const bool wrap = clearance != TargetClearance::None;
+  const double no_target = -std::numeric_limits<double>::infinity();
   auto accept = [&cert] {
     cert.valid = true;
     cert.last_valid = 1.0;
@@ -52,7 +119,7 @@ MotionCertificate CertifiedMotionValidator::certify(const Configuration& a, cons
   const double f = options_.target_forgiveness;
   // A state ahead is proved invalid when an object or self margin is negative or the target
   // is pressed deeper than the forgiveness: no certificate can pass it.
-  const Margins sign_caps{0.0, -f, 0.0};
+  const Margins sign_caps{0.0, wrap ? no_target : -f, 0.0};
   double t = 0.0, prev_t = 0.0, prev_c = 0.0;
   while (cert.checks < options_.max_checks) {
     const Configuration q = interpolate(a, b, t);
@@ -67,13 +134,16 @@ MotionCertificate CertifiedMotionValidator::certify(const Configuration& a, cons
     const double enough = std::max(rest, options_.min_margin);
     double target_cap = std::max(0.0, enough - f);
     while (target_cap + f < enough) target_cap = std::nextafter(target_cap, enough);  // rounding
-    const Margins m = checker.cappedMargins(q, Margins{enough, target_cap, 2.0 * enough});
+    Margins m =
+        checker.cappedMargins(q, Margins{enough, wrap ? no_target : target_cap, 2.0 * enough});
     ++cert.checks;
+    // Clear of the target by the wrap argument; strictly so unless within the slack.
+    if (wrap) m.target = clearance == TargetClearance::Strict ? enough : no_target;
     if (m.objects >= -kContactTolerance && m.target >= -kContactTolerance &&
         m.self >= -kContactTolerance) {
       cert.last_valid = t;
     }
-    const double c = std::min({m.objects, m.target + f, 0.5 * m.self});
+    const double c = std::min({m.objects, wrap ? enough : m.target + f, 0.5 * m.self});
     if (!(c >= options_.min_margin)) return cert;
     if (c >= rest) return accept();
     const double dt = (1.0 - t) * c / rest;
@@ -89,7 +159,7 @@ MotionCertificate CertifiedMotionValidator::certify(const Configuration& a, cons
         if (checker.collides(p)) {
           ++cert.checks;
           const Margins mp = checker.cappedMargins(p, sign_caps);
-          if (mp.objects < 0.0 || mp.target < -f || mp.self < 0.0) return cert;
+          if (mp.objects < 0.0 || (!wrap && mp.target < -f) || mp.self < 0.0) return cert;
         }
       }
     }

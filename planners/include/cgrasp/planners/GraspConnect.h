@@ -1,20 +1,36 @@
 /// \file GraspConnect.h
 /// GraspConnect, cgrasp's default planner to a grasping configuration. It uses what the
-/// grasp problem offers beyond a generic one: a finite, analytic goal set and a cheap,
-/// exact, certified motion check in a 6-D space.
+/// grasp problem offers beyond a generic one: a finite, analytic goal set whose grasps all
+/// lay the distal section on an object circle (CONVENTIONS.md §4), and a cheap, exact,
+/// certified motion check in a 6-D space.
+///
+/// Approach and wrap. For a grasp g, a pre-grasp is g with only its distal section changed:
+/// less curled and shorter. The wrap, pre-grasp -> g, curls and extends the distal section
+/// alone, which the certified validator proves clear of the target in closed form
+/// (CertifiedMotionValidator.h, "Wrapping motions"): it costs a few checks, where a motion
+/// that ends on the target pays a long geometric approach to the contact. Two pre-grasps
+/// per grasp: the approach one (curvature scaled by 1 - `uncurl`, length retracted by
+/// `retract` towards the shortest) and the tucked one (curvature scaled by `tuck`, length
+/// shortest). A grasp whose wraps are blocked is approached straight.
 ///
 /// 1. Direct: the goal's configurations (every sample a GoalSampleableRegion offers, up
-///    to a cap) that are valid are sorted by distance from the start, and the straight
-///    motion to each of the nearest `direct_attempts` is certified; the first free one is
-///    the answer. In a tabletop scene with a few objects most grasps are reached this
-///    way, with a handful of motion checks and near-minimal path length.
+///    to a cap) are sorted by distance from the start. For each of the nearest
+///    `direct_attempts`, three routes are certified in turn, the first free one being the
+///    answer: start -> approach pre-grasp -> g; start -> g; and start -> tuck -> tucked
+///    pre-grasp -> g, where the tuck is the start with the tucked distal section (curl the
+///    distal section in where it is, carry it to the grasp, wrap), which clears obstacles
+///    that a sweeping distal section would hit. In a tabletop scene with a few objects
+///    most grasps, and the paper's three operations, are reached this way.
 /// 2. Via: for `via_attempts` random valid configurations v, each drawn around the
-///    midpoint towards one of the nearest goals g, the two motions v -> g and start -> v
-///    are certified (the one near the grasp first: it fails most often).
-/// 3. Search: bidirectional RRT-Connect (Kuffner & LaValle, ICRA 2000) between the start
-///    and a goal tree rooted at the goal configurations, for harder scenes.
+///    midpoint towards the approach end (the approach pre-grasp when its wrap is free,
+///    else g) of one of the nearest goals, the motions v -> end and start -> v are
+///    certified.
+/// 3. Search: bidirectional RRT-Connect (Kuffner & LaValle, ICRA 2000) from the start to
+///    a goal tree rooted at the approach ends, for harder scenes; the wrap is appended to
+///    its path.
 /// Every motion goes through the space information's motion validator, so with cgrasp's
-/// certified validator every returned path is certified collision-free.
+/// certified validator every returned path is certified collision-free. On a state space
+/// that is not a ContinuumStateSpace the wrap is skipped (approach straight).
 #pragma once
 
 #include <ompl/base/Planner.h>
@@ -24,6 +40,8 @@
 #include <vector>
 
 namespace cgrasp {
+
+class ContinuumStateSpace;
 
 class GraspConnect : public ompl::base::Planner {
  public:
@@ -36,12 +54,23 @@ class GraspConnect : public ompl::base::Planner {
   void getPlannerData(ompl::base::PlannerData& data) const override;
   void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
 
-  /// Nearest goals whose straight motion from the start is tried.
+  /// Nearest goals whose approach from the start is tried.
   void setDirectAttempts(unsigned int n) { direct_attempts_ = n; }
   unsigned int getDirectAttempts() const { return direct_attempts_; }
   /// Random via configurations tried before the search.
   void setViaAttempts(unsigned int n) { via_attempts_ = n; }
   unsigned int getViaAttempts() const { return via_attempts_; }
+  /// How far the approach pre-grasp relaxes the distal curvature towards straight (1:
+  /// straight; 0: no approach pre-grasp, the grasp is approached straight).
+  void setUncurl(double fraction) { uncurl_ = fraction; }
+  double getUncurl() const { return uncurl_; }
+  /// How far the approach pre-grasp shortens the distal section towards its shortest.
+  void setRetract(double fraction) { retract_ = fraction; }
+  double getRetract() const { return retract_; }
+  /// The fraction of the grasp's distal curvature the tucked pre-grasp keeps, at the
+  /// shortest length (0: no tuck route).
+  void setTuck(double curl) { tuck_ = curl; }
+  double getTuck() const { return tuck_; }
   /// Range of the RRT-Connect phase (0: OMPL's default, 20% of the space's extent).
   void setRange(double range) { range_ = range; }
   double getRange() const { return range_; }
@@ -49,19 +78,44 @@ class GraspConnect : public ompl::base::Planner {
   int lastPhase() const { return last_phase_; }
 
  private:
+  /// A configuration from which a grasp is reached by its wrap alone.
+  struct PreGrasp {
+    ompl::base::State* state = nullptr;  ///< allocated on first use
+    int wrap = -1;                       ///< -1 not checked, 0 blocked, 1 free
+  };
+  /// A goal configuration, its distance from the start and its two pre-grasps.
   struct Candidate {
-    ompl::base::State* state;
-    double distance;
+    ompl::base::State* state = nullptr;
+    double distance = 0.0;
+    PreGrasp approach;  ///< distal section relaxed by `uncurl` and `retract`
+    PreGrasp tucked;    ///< distal section shortest, its curvature scaled by `tuck`
   };
   void collectGoals(const ompl::base::State* start);
   void freeGoals();
-  void addSolution(const std::vector<const ompl::base::State*>& states);
+  /// True when `pre` (the goal with its distal curvature scaled by `curl` and its length
+  /// retracted by `retract` towards the shortest) is valid and its wrap is certified.
+  /// Cached in `pre`.
+  bool wrapIsFree(const Candidate& goal, PreGrasp& pre, double curl, double retract);
+  bool approachIsFree(Candidate& goal);
+  /// Where an approach to the candidate ends: its pre-grasp when the wrap is free.
+  const ompl::base::State* approachEnd(Candidate& goal);
+  /// Phase 1 for one goal: true, with the solution added, when a route is free. `tuck` is
+  /// scratch space.
+  bool reachDirectly(const ompl::base::State* start, Candidate& goal, ompl::base::State* tuck);
+  /// The path through `states`, followed by the wrap when it ends on a pre-grasp.
+  void addSolution(std::vector<const ompl::base::State*> states, const Candidate& goal);
+  ompl::base::PlannerStatus search(const ompl::base::State* start,
+                                   const ompl::base::PlannerTerminationCondition& ptc);
 
+  const ContinuumStateSpace* continuum_ = nullptr;
   ompl::base::StateSamplerPtr sampler_;
   std::shared_ptr<ompl::geometric::RRTConnect> search_;
   std::vector<Candidate> goals_;
   unsigned int direct_attempts_ = 24;
   unsigned int via_attempts_ = 24;
+  double uncurl_ = 0.75;
+  double retract_ = 1.0;
+  double tuck_ = 0.5;
   double range_ = 0.0;
   int last_phase_ = 0;
 };

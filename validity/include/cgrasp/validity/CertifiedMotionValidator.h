@@ -48,6 +48,20 @@
 /// certified state (a smaller, still strictly valid and certified-reachable fraction).
 /// Anything else from the look-ahead is ignored: it never lengthens a step.
 ///
+/// Wrapping motions. A motion that changes only the distal section's curvature and length
+/// (every other section identical, planar arm) sweeps arcs that all leave the same base
+/// point B with the same tangent. Let kappa* be the end curvature curled furthest to one
+/// side and C* its circle (through B, radius 1 / |kappa*|). Every intermediate arc lies on
+/// a circle through B that contains C* (curvature of the same sign, no larger) or on the
+/// other side of the tangent line, so none enters C*'s open disk. When the target's outline
+/// lies within C* shrunk by the distal section's tube radius less squeeze (plus at most
+/// f / 2), the distal section's target margin is at least -f / 2 along the whole motion;
+/// the other sections do not move, so their margins are those of a. The target then
+/// drops out of the certification, which steps on the object and self margins only. This
+/// is the last motion of a grasp that wraps section 3 onto an object circle
+/// (CONVENTIONS.md §4: section 3 lies on a circle in every case): curling in from a less
+/// curled pre-grasp costs a few checks instead of a geometric approach to contact.
+///
 /// `checks` counts every configuration evaluated (the end state, each margins query, each
 /// look-ahead test and its classification). The two-argument checkMotion first tests a few
 /// evenly spaced states for validity: one invalid state rejects the motion without
@@ -57,6 +71,7 @@
 #include <ompl/base/MotionValidator.h>
 
 #include <mutex>
+#include <vector>
 
 #include "cgrasp/state_spaces/ContinuumStateSpace.h"
 #include "cgrasp/validity/CollisionChecker.h"
@@ -100,10 +115,24 @@ class CertifiedMotionValidator : public ompl::base::MotionValidator {
   MotionCertificate certify(const Configuration& a, const Configuration& b, bool end_checked) const;
   /// True when a coarse sample of the motion already holds an invalid state.
   bool rejectQuickly(const Configuration& a, const Configuration& b) const;
+  /// How a wrapping motion keeps the distal section off the target (file comment).
+  enum class TargetClearance { None, Forgiven, Strict };
+  /// None unless a -> b is a wrapping motion whose bounding circle holds the target.
+  TargetClearance wrapClearance(const Configuration& a, const Configuration& b) const;
+  /// Whether the target lies within the disk (center, radius) shrunk by the distal need:
+  /// Strict, or Forgiven when only by up to f / 2.
+  TargetClearance targetWithin(const Eigen::Vector2d& center, double radius) const;
 
   const ContinuumStateSpace* space_;
   CollisionCheckerPtr checker_;
   CertifiedMotionOptions options_;
+  // The target, for wrapping motions: its outline (or circle) and the distal section's
+  // required clearance from it; no target when target_index_ < 0.
+  int target_index_ = -1;
+  std::vector<Eigen::Vector2d> target_outline_;
+  Eigen::Vector2d target_center_ = Eigen::Vector2d::Zero();
+  double target_radius_ = 0.0;  ///< > 0 for a circle target
+  double distal_need_ = 0.0;
   mutable std::mutex count_mutex_;
 };
 
