@@ -4,12 +4,16 @@
 // first evaluation is recorded at about 1.2 ms or more (docs/BENCHMARKS.md). Here each
 // solve gets a termination condition checked inline, and the planners are timed on the
 // same 100 generated clutter scenes (`cgrasp generate --seed 1 --obstacles 1-4`), one
-// solve per iteration cycling through the scenes, with the same checker and goal.
+// solve per iteration cycling through the scenes, with the same checker and goal. Besides
+// the mean (Google Benchmark's time), each reports the median and 95th percentile of its
+// solves (`median_us`, `p95_us`).
 #include <benchmark/benchmark.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
+#include <chrono>
 #include <memory>
 #include <vector>
 
@@ -51,17 +55,25 @@ void solveEach(benchmark::State& state, const std::string& planner) {
   const auto problems = prepare(planner);
   size_t i = 0, solved = 0, runs = 0;
   std::uint64_t checks = 0;
+  std::vector<double> times;  // per solve, us: the targets are medians
   for (auto _ : state) {
     const Prepared& p = problems[i++ % problems.size()];
     p.problem->simpleSetup()->clear();
     const std::uint64_t before = p.problem->counter()->count();
+    const auto start = std::chrono::steady_clock::now();
     const auto ptc = ompl::base::timedPlannerTerminationCondition(1.0);
     solved += p.planner->solve(ptc) == ompl::base::PlannerStatus::EXACT_SOLUTION ? 1 : 0;
+    times.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+            .count());
     checks += p.problem->counter()->count() - before;
     ++runs;
   }
+  std::sort(times.begin(), times.end());
   state.counters["solved"] = static_cast<double>(solved) / static_cast<double>(runs);
   state.counters["checks"] = static_cast<double>(checks) / static_cast<double>(runs);
+  state.counters["median_us"] = times[times.size() / 2];
+  state.counters["p95_us"] = times[times.size() * 95 / 100];
 }
 
 }  // namespace

@@ -6,7 +6,7 @@ namespace cgrasp {
 
 namespace {
 double shortestAngle(double from, double to) {
-  return std::remainder(to - from, 2.0 * M_PI);
+  return wrapAngle(to - from);
 }
 }  // namespace
 
@@ -15,7 +15,7 @@ Configuration interpolate(const Configuration& from, const Configuration& to, do
   q.kappa = from.kappa + t * (to.kappa - from.kappa);
   q.length = from.length + t * (to.length - from.length);
   for (int i = 0; i < from.sections(); ++i) {
-    q.phi[i] = std::remainder(from.phi[i] + t * shortestAngle(from.phi[i], to.phi[i]), 2.0 * M_PI);
+    q.phi[i] = wrapAngle(from.phi[i] + t * shortestAngle(from.phi[i], to.phi[i]));
   }
   return q;
 }

@@ -38,7 +38,7 @@ double displacementBound(const Configuration& a, const Configuration& b) {
   for (int i = 0; i < n; ++i) {
     bound += std::abs(b.kappa[i] - a.kappa[i]) * sens[i].kappa +
              std::abs(b.length[i] - a.length[i]) * sens[i].length +
-             std::abs(std::remainder(b.phi[i] - a.phi[i], 2.0 * M_PI)) * sens[i].phi;
+             std::abs(wrapAngle(b.phi[i] - a.phi[i])) * sens[i].phi;
   }
   return bound;
 }

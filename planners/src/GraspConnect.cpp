@@ -101,11 +101,16 @@ bool GraspConnect::wrapIsFree(const Candidate& goal, PreGrasp& pre, double curl,
     si_->enforceBounds(pre.state);  // a range that excludes the relaxed value stops short
     // The end first, as every motion check does: an invalid grasp has no free wrap.
     pre.wrap = si_->distance(pre.state, goal.state) > 0.0 && si_->isValid(pre.state) &&
-                       si_->checkMotion(pre.state, goal.state)
+                       certify(pre.state, goal.state)
                    ? 1
                    : 0;
   }
   return pre.wrap == 1;
+}
+
+bool GraspConnect::certify(const ob::State* from, const ob::State* to) const {
+  std::pair<ob::State*, double> last_valid(nullptr, 0.0);
+  return si_->getMotionValidator()->checkMotion(from, to, last_valid);
 }
 
 bool GraspConnect::approachIsFree(Candidate& goal) {

@@ -121,6 +121,8 @@ MotionCertificate CertifiedMotionValidator::certify(const Configuration& a, cons
   // is pressed deeper than the forgiveness: no certificate can pass it.
   const Margins sign_caps{0.0, wrap ? no_target : -f, 0.0};
   double t = 0.0, prev_t = 0.0, prev_c = 0.0;
+  // An upper bound on the next state's c, once a step's c was exact (file comment).
+  double next_c_bound = std::numeric_limits<double>::infinity();
   while (cert.checks < options_.max_checks) {
     const Configuration q = interpolate(a, b, t);
     // The rest of the motion, q(t) -> b, is itself a linear interpolation whose bound is
@@ -131,7 +133,8 @@ MotionCertificate CertifiedMotionValidator::certify(const Configuration& a, cons
     // Margins at or above these caps certify the whole rest at once (c >= rest below):
     // the checker need not compute them exactly. The caps are at least min_margin too, so
     // that the test against it reads the same as on uncapped margins.
-    const double enough = std::max(rest, options_.min_margin);
+    // No component matters above c's bound either.
+    const double enough = std::min(std::max(rest, options_.min_margin), next_c_bound);
     double target_cap = std::max(0.0, enough - f);
     while (target_cap + f < enough) target_cap = std::nextafter(target_cap, enough);  // rounding
     Margins m =
@@ -165,6 +168,9 @@ MotionCertificate CertifiedMotionValidator::certify(const Configuration& a, cons
     }
     prev_t = t;
     prev_c = c;
+    // Below its cap, the binding component was exact, and over the step (backbone motion
+    // at most c) each part of c grows by at most c.
+    next_c_bound = c < enough ? 2.0 * c : std::numeric_limits<double>::infinity();
     t += dt;
     if (t >= 1.0) return accept();
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <initializer_list>
 
 namespace cgrasp {
@@ -41,6 +42,13 @@ struct Configuration {
   int sections() const { return static_cast<int>(kappa.size()); }
   double totalLength() const { return length.sum(); }
 };
+
+/// The angle x wrapped into [-pi, pi], as std::remainder(x, 2 pi) gives it; angles already
+/// there (every planar phi) skip the slow remainder.
+inline double wrapAngle(double x) {
+  constexpr double kPi = 3.14159265358979323846;
+  return std::abs(x) <= kPi ? x : std::remainder(x, 2.0 * kPi);
+}
 
 /// Componentwise linear interpolation of kappa and length, shortest-angle for phi
 /// (CONVENTIONS.md §2): the arm's motion between two waypoints of a path.

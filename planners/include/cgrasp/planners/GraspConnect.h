@@ -97,6 +97,9 @@ class GraspConnect : public ompl::base::Planner {
   /// Cached in `pre`.
   bool wrapIsFree(const Candidate& goal, PreGrasp& pre, double curl, double retract);
   bool approachIsFree(Candidate& goal);
+  /// The motion validator's full check, without its quick rejection by sampling (for
+  /// motions that are mostly valid).
+  bool certify(const ompl::base::State* from, const ompl::base::State* to) const;
   /// Where an approach to the candidate ends: its pre-grasp when the wrap is free.
   const ompl::base::State* approachEnd(Candidate& goal);
   /// Phase 1 for one goal: true, with the solution added, when a route is free. `tuck` is

@@ -33,6 +33,9 @@
 /// cap may be reported as any value >= the cap, which still gives c >= R and c >=
 /// min_margin; one below its cap is exact, so whenever c < E it is the uncapped c. Caps are
 /// >= 0, so the strict-validity test of a state (each component >= -1e-9) reads the same.
+/// After a step whose c was below E (so exact), the step moved the backbone by at most c,
+/// so each part of c (m_obj, m_tgt + f, m_self / 2) grew by at most c: the next c is at
+/// most 2 c, and E is lowered to that bound for the next query, by the same argument.
 /// The steps and verdicts are therefore those of the uncapped certification; only
 /// distances that cannot matter are skipped (objects and section pairs whose boxes are
 /// already further apart than the cap, polygon edges beyond it).
