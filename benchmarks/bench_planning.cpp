@@ -4,7 +4,8 @@
 // first evaluation is recorded at about 1.2 ms or more (docs/BENCHMARKS.md). Here each
 // solve gets a termination condition checked inline, and the planners are timed on the
 // same 100 generated clutter scenes (`cgrasp generate --seed 1 --obstacles 1-4`), one
-// solve per iteration cycling through the scenes, with the same checker and goal. Besides
+// solve per iteration cycling through the scenes, with the same checker and goal; and the
+// paper's three operations, one scene each. Besides
 // the mean (Google Benchmark's time), each reports the median and 95th percentile of its
 // solves (`median_us`, `p95_us`).
 #include <benchmark/benchmark.h>
@@ -31,16 +32,22 @@ struct Prepared {
   ompl::base::PlannerPtr planner;
 };
 
-std::vector<Prepared> prepare(const std::string& planner) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-  ompl::RNG::setSeed(7);
+std::vector<Scene> clutterScenes() {
   SceneGeneratorOptions options;
   options.seed = 1;
+  std::vector<Scene> scenes;
+  for (const auto& g : generateScenes(loadArm("octarm"), 100, options)) scenes.push_back(g.scene);
+  return scenes;
+}
+
+std::vector<Prepared> prepare(const std::string& planner, const std::vector<Scene>& scenes) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  ompl::RNG::setSeed(7);
   std::vector<Prepared> out;
-  for (const auto& g : generateScenes(loadArm("octarm"), 100, options)) {
+  for (const Scene& scene : scenes) {
     GraspProblemOptions po;
     po.count_checks = true;
-    auto problem = std::make_shared<GraspProblem>(g.scene, po);
+    auto problem = std::make_shared<GraspProblem>(scene, po);
     if (!problem->feasible()) continue;
     auto ss = problem->simpleSetup();
     auto p = PlannerRegistry::instance().allocate(planner, ss->getSpaceInformation());
@@ -51,8 +58,9 @@ std::vector<Prepared> prepare(const std::string& planner) {
   return out;
 }
 
-void solveEach(benchmark::State& state, const std::string& planner) {
-  const auto problems = prepare(planner);
+void solveEach(benchmark::State& state, const std::string& planner,
+               const std::vector<Scene>& scenes) {
+  const auto problems = prepare(planner, scenes);
   size_t i = 0, solved = 0, runs = 0;
   std::uint64_t checks = 0;
   std::vector<double> times;  // per solve, us: the targets are medians
@@ -79,19 +87,37 @@ void solveEach(benchmark::State& state, const std::string& planner) {
 }  // namespace
 
 static void BM_Clutter_GraspConnect(benchmark::State& state) {
-  solveEach(state, "GraspConnect");
+  solveEach(state, "GraspConnect", clutterScenes());
 }
 BENCHMARK(BM_Clutter_GraspConnect)->Unit(benchmark::kMicrosecond);
 static void BM_Clutter_RRTConnect(benchmark::State& state) {
-  solveEach(state, "RRTConnect");
+  solveEach(state, "RRTConnect", clutterScenes());
 }
 BENCHMARK(BM_Clutter_RRTConnect)->Unit(benchmark::kMicrosecond);
 static void BM_Clutter_BiEST(benchmark::State& state) {
-  solveEach(state, "BiEST");
+  solveEach(state, "BiEST", clutterScenes());
 }
 BENCHMARK(BM_Clutter_BiEST)->Unit(benchmark::kMicrosecond);
 static void BM_Clutter_LBKPIECE1(benchmark::State& state) {
-  solveEach(state, "LBKPIECE1");
+  solveEach(state, "LBKPIECE1", clutterScenes());
 }
 BENCHMARK(BM_Clutter_LBKPIECE1)->Unit(benchmark::kMicrosecond);
+
+// The paper's three operations (data/scenes/op*.yaml), one scene per benchmark.
+static void operation(benchmark::State& state, const std::string& planner) {
+  static const char* const kNames[] = {"op1_grasp_lift", "op2_avoid_two", "op3_grasp_avoid"};
+  const std::string path =
+      std::string(CGRASP_SOURCE_DIR) + "/data/scenes/" + kNames[state.range(0)] + ".yaml";
+  state.SetLabel(kNames[state.range(0)]);
+  solveEach(state, planner, {loadScene(path)});
+}
+static void BM_Operation_GraspConnect(benchmark::State& state) {
+  operation(state, "GraspConnect");
+}
+BENCHMARK(BM_Operation_GraspConnect)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+static void BM_Operation_RRTConnect(benchmark::State& state) {
+  operation(state, "RRTConnect");
+}
+BENCHMARK(BM_Operation_RRTConnect)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+
 BENCHMARK_MAIN();
