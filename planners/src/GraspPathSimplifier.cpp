@@ -27,6 +27,40 @@ void reduceGreedily(og::PathGeometric& path) {
   }
 }
 
+// Pulls each interior waypoint part of the way towards the midpoint of its neighbours
+// while both of its motions stay valid. In a normed space the path never gets longer
+// (triangle inequality, convexity), and a detour through a far waypoint (a pre-grasp
+// that the direct route needed, say) shrinks where the scene leaves room.
+void pullWaypoints(og::PathGeometric& path, unsigned int rounds) {
+  const ob::SpaceInformationPtr& si = path.getSpaceInformation();
+  std::vector<ob::State*>& states = path.getStates();
+  ob::State* mid = si->allocState();
+  ob::State* candidate = si->allocState();
+  for (unsigned int r = 0; r < rounds; ++r) {
+    bool moved = false;
+    for (size_t i = 1; i + 1 < states.size(); ++i) {
+      const double before =
+          si->distance(states[i - 1], states[i]) + si->distance(states[i], states[i + 1]);
+      si->getStateSpace()->interpolate(states[i - 1], states[i + 1], 0.5, mid);
+      for (double lambda : {0.5, 0.25}) {
+        si->getStateSpace()->interpolate(states[i], mid, lambda, candidate);
+        const double after =
+            si->distance(states[i - 1], candidate) + si->distance(candidate, states[i + 1]);
+        if (!(after < before * (1.0 - 1e-3))) continue;  // not worth the certification
+        if (si->isValid(candidate) && si->checkMotion(states[i - 1], candidate) &&
+            si->checkMotion(candidate, states[i + 1])) {
+          si->copyState(states[i], candidate);
+          moved = true;
+          break;
+        }
+      }
+    }
+    if (!moved) break;
+  }
+  si->freeState(candidate);
+  si->freeState(mid);
+}
+
 // Replaces the tail after some waypoint by the straight motion to a goal configuration
 // when that is shorter than the rest of the path.
 bool retarget(og::PathGeometric& path, const ob::GoalSampleableRegion& goal, unsigned int tries) {
@@ -76,6 +110,7 @@ SimplifyReport simplifyGraspPath(og::PathGeometric& path, const ob::GoalSampleab
   }
   reduceGreedily(path);
   if (goal != nullptr) report.retargeted = retarget(path, *goal, options.retarget_goals);
+  pullWaypoints(path, options.pull_rounds);
   if (path.getStateCount() > 2 && options.shortcut_attempts > 0) {
     og::PathSimplifier simplifier(path.getSpaceInformation());
     simplifier.shortcutPath(path, options.shortcut_attempts);

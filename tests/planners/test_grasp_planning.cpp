@@ -220,6 +220,46 @@ TEST_CASE("simplification keeps the ends and never lengthens the path") {
   CHECK(denselyValid(scene, simplified));
 }
 
+TEST_CASE("pulling waypoints shortens detours that vertex reduction keeps") {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  // GraspConnect's raw paths on generated clutter pass through pre-grasps and vias;
+  // simplified with and without the pull, the pulled one is never longer and is shorter
+  // where the scene leaves room.
+  SceneGeneratorOptions options;
+  options.seed = 5;
+  int shorter = 0;
+  for (const GeneratedScene& generated : generateScenes(loadArm("octarm"), 20, options)) {
+    GraspProblem problem(generated.scene);
+    if (!problem.feasible()) continue;
+    PlanRequest raw;
+    raw.simplify = false;
+    const PlanResult planned = planGrasp(problem, raw);
+    REQUIRE(planned.status == PlanStatus::Exact);
+    const ompl::base::SpaceInformationPtr& si = problem.simpleSetup()->getSpaceInformation();
+    double length[2] = {0.0, 0.0};
+    for (unsigned int rounds : {0U, 3U}) {
+      ompl::geometric::PathGeometric path(si);
+      ompl::base::ScopedState<> state(problem.space());
+      for (const Configuration& q : planned.path) {
+        problem.space()->setConfiguration(state.get(), q);
+        path.append(state.get());
+      }
+      SimplifyOptions o;
+      o.pull_rounds = rounds;
+      o.shortcut_attempts = 0;  // OMPL's random shortcuts would blur the comparison
+      length[rounds == 0 ? 0 : 1] = simplifyGraspPath(path, problem.goal().get(), o).length_after;
+      std::vector<Configuration> simplified;
+      for (size_t i = 0; i < path.getStateCount(); ++i) {
+        simplified.push_back(problem.space()->configuration(path.getState(i)));
+      }
+      CHECK(verifyGraspPath(problem, simplified));
+    }
+    CHECK(length[1] <= length[0] + 1e-12);
+    if (length[1] < 0.99 * length[0]) ++shorter;
+  }
+  CHECK(shorter >= 3);
+}
+
 TEST_CASE("infeasible scenes are reported with a reason, not planned") {
   Scene far = loadScene(kScenes + "op1_grasp_lift.yaml");
   far.objects.front() = SceneObject::makeCircle("foam_box", {3.0, 3.0}, 0.15);

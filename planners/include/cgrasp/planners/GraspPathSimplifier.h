@@ -6,8 +6,11 @@
 /// Steps: (1) greedy vertex reduction, connecting each waypoint to the farthest later
 /// one it reaches; (2) retargeting, replacing the tail by a straight motion to another
 /// goal configuration when that is shorter (the goal is a set, the planner only found one
-/// of its members); (3) OMPL's random shortcutting (PathSimplifier::shortcutPath) with a
-/// bounded number of attempts; then (1) again.
+/// of its members); (3) pulling each interior waypoint part of the way (1/2, else 1/4)
+/// towards the midpoint of its neighbours while its motions stay valid, which never
+/// lengthens the path and shrinks detours through far waypoints (a pre-grasp, a via);
+/// (4) OMPL's random shortcutting (PathSimplifier::shortcutPath) with a bounded number of
+/// attempts; then (1) again.
 #pragma once
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -18,6 +21,7 @@ namespace cgrasp {
 struct SimplifyOptions {
   unsigned int shortcut_attempts = 100;  ///< OMPL shortcutPath's maxSteps
   unsigned int retarget_goals = 32;      ///< nearest goal configurations tried per waypoint
+  unsigned int pull_rounds = 3;  ///< passes pulling waypoints towards their neighbours' midpoint
 };
 
 /// What simplification did (lengths in the state space's metric).
