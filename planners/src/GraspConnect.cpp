@@ -6,6 +6,8 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include <algorithm>
+#include <sstream>
+#include <stdexcept>
 
 #include "cgrasp/state_spaces/ContinuumStateSpace.h"
 
@@ -34,6 +36,15 @@ GraspConnect::GraspConnect(const ob::SpaceInformationPtr& si)
   declareParam<double>("tuck", this, &GraspConnect::setTuck, &GraspConnect::getTuck, "0.:0.05:1.");
   declareParam<double>("range", this, &GraspConnect::setRange, &GraspConnect::getRange,
                        "0.:0.01:10000.");
+}
+
+double GraspConnect::checkedFraction(const char* name, double value) {
+  if (!(value >= 0.0 && value <= 1.0)) {
+    std::ostringstream message;
+    message << name << " must be in [0, 1], got " << value;
+    throw std::out_of_range(message.str());  // OMPL's param setter swallows invalid_argument
+  }
+  return value;
 }
 
 GraspConnect::~GraspConnect() {

@@ -39,6 +39,7 @@
 #include <ompl/geometric/planners/stride/STRIDE.h>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <sstream>
 
 #include "cgrasp/kinematics/InputError.h"
@@ -169,7 +170,15 @@ void setPlannerParameters(ob::Planner& planner, const PlannerParameters& paramet
       throw InputError("planner " + planner.getName() + ": parameter " + key +
                        " must be finite, got '" + value + "'");
     }
-    if (!planner.params().setParam(key, value)) {
+    bool set = false;
+    try {
+      set = planner.params().setParam(key, value);
+    } catch (const std::exception& e) {
+      // A setter that checks its range (GraspConnect's fractions) says why.
+      throw InputError("planner " + planner.getName() + ": parameter " + key +
+                       " rejects the value '" + value + "' (" + e.what() + ")");
+    }
+    if (!set) {
       throw InputError("planner " + planner.getName() + ": parameter " + key +
                        " rejects the value '" + value + "'");
     }

@@ -41,6 +41,12 @@ TEST_CASE("planner parameters are set by name and checked") {
                     Contains("rnage") && Contains("range"));
   CHECK_THROWS_WITH(PlannerRegistry::instance().allocate("RRTConnect", si, {{"range", "nan"}}),
                     Contains("finite"));
+  auto gc = PlannerRegistry::instance().allocate("GraspConnect", si, {{"tuck", "0.25"}});
+  CHECK(gc->params().getParam("tuck")->getValue() == "0.25");
+  for (const char* bad : {"1.5", "-0.1"}) {
+    CHECK_THROWS_WITH(PlannerRegistry::instance().allocate("GraspConnect", si, {{"uncurl", bad}}),
+                      Contains("uncurl") && Contains("[0, 1]") && Contains(bad));
+  }
   CHECK_THROWS_WITH(PlannerRegistry::instance().allocate("NoSuchPlanner", si),
                     Contains("NoSuchPlanner"));
   CHECK_THROWS_AS(parsePlannerParameters({"range"}), InputError);

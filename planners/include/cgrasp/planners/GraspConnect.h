@@ -62,14 +62,15 @@ class GraspConnect : public ompl::base::Planner {
   unsigned int getViaAttempts() const { return via_attempts_; }
   /// How far the approach pre-grasp relaxes the distal curvature towards straight (1:
   /// straight; 0: no approach pre-grasp, the grasp is approached straight).
-  void setUncurl(double fraction) { uncurl_ = fraction; }
+  /// Fractions outside [0, 1] throw std::out_of_range (so do the two below).
+  void setUncurl(double fraction) { uncurl_ = checkedFraction("uncurl", fraction); }
   double getUncurl() const { return uncurl_; }
   /// How far the approach pre-grasp shortens the distal section towards its shortest.
-  void setRetract(double fraction) { retract_ = fraction; }
+  void setRetract(double fraction) { retract_ = checkedFraction("retract", fraction); }
   double getRetract() const { return retract_; }
   /// The fraction of the grasp's distal curvature the tucked pre-grasp keeps, at the
   /// shortest length (0: no tuck route).
-  void setTuck(double curl) { tuck_ = curl; }
+  void setTuck(double curl) { tuck_ = checkedFraction("tuck", curl); }
   double getTuck() const { return tuck_; }
   /// Range of the RRT-Connect phase (0: OMPL's default, 20% of the space's extent).
   void setRange(double range) { range_ = range; }
@@ -78,6 +79,7 @@ class GraspConnect : public ompl::base::Planner {
   int lastPhase() const { return last_phase_; }
 
  private:
+  static double checkedFraction(const char* name, double value);
   /// A configuration from which a grasp is reached by its wrap alone.
   struct PreGrasp {
     ompl::base::State* state = nullptr;  ///< allocated on first use
