@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cgrasp/planners/PreGrasp.h"
 #include "cgrasp/state_spaces/ContinuumStateSpace.h"
 
 namespace cgrasp {
@@ -103,16 +104,9 @@ bool GraspConnect::wrapIsFree(const Candidate& goal, PreGrasp& pre, double curl,
   if (continuum_ == nullptr) return false;
   if (pre.wrap < 0) {
     pre.state = si_->allocState();
-    si_->copyState(pre.state, goal.state);
-    const int distal = continuum_->sectionCount() - 1;
-    continuum_->setKappa(pre.state, distal, curl * continuum_->kappa(goal.state, distal));
-    const double s = continuum_->length(goal.state, distal);
-    const double s_min = continuum_->arm().section(distal).length.min;
-    continuum_->setLength(pre.state, distal, s - retract * (s - s_min));
-    si_->enforceBounds(pre.state);  // a range that excludes the relaxed value stops short
     // The end first, as every motion check does: an invalid grasp has no free wrap.
-    pre.wrap = si_->distance(pre.state, goal.state) > 0.0 && si_->isValid(pre.state) &&
-                       certify(pre.state, goal.state)
+    pre.wrap = makePreGrasp(*continuum_, goal.state, curl, retract, pre.state) &&
+                       si_->isValid(pre.state) && certify(pre.state, goal.state)
                    ? 1
                    : 0;
   }
@@ -186,11 +180,7 @@ bool GraspConnect::reachDirectly(const ob::State* start, Candidate& g, ob::State
     return true;
   }
   if (!(tuck_ > 0.0) || !wrapIsFree(g, g.tucked, tuck_, 1.0)) return false;
-  // The tuck keeps the start's proximal sections and takes the tucked distal one.
-  const int distal = continuum_->sectionCount() - 1;
-  si_->copyState(tuck, start);
-  continuum_->setKappa(tuck, distal, continuum_->kappa(g.tucked.state, distal));
-  continuum_->setLength(tuck, distal, continuum_->length(g.tucked.state, distal));
+  makeTuck(*continuum_, start, g.tucked.state, tuck);
   if (!si_->isValid(tuck) || !si_->checkMotion(tuck, g.tucked.state) ||
       !si_->checkMotion(start, tuck)) {
     return false;

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "cgrasp/planners/PreGrasp.h"
+
 namespace cgrasp {
 
 namespace ob = ompl::base;
@@ -40,6 +42,7 @@ RAMP::~RAMP() {
 
 void RAMP::setup() {
   ob::Planner::setup();
+  continuum_ = dynamic_cast<const ContinuumStateSpace*>(si_->getStateSpace().get());
   sampler_ = si_->allocStateSampler();
   objective_ = pdef_ && pdef_->hasOptimizationObjective()
                    ? pdef_->getOptimizationObjective()
@@ -85,10 +88,37 @@ ob::State* RAMP::newGoalState() {
   return g;
 }
 
+bool RAMP::insertWrap(Trajectory& t, bool tuck) {
+  // Knots before the goal: its pre-grasp, and the tuck of the knot before that.
+  if (continuum_ == nullptr || t.knots.size() - 2 + (tuck ? 2 : 1) > max_knots_) return false;
+  const ob::State* goal = t.knots.back();
+  ob::State* pre = si_->allocState();
+  if (!makePreGrasp(*continuum_, goal, tuck ? 0.5 : 0.25, 1.0, pre)) {
+    si_->freeState(pre);
+    return false;
+  }
+  const auto at = t.knots.end() - 1;
+  if (tuck) {
+    ob::State* tucked = si_->allocState();
+    makeTuck(*continuum_, t.knots[t.knots.size() - 2], pre, tucked);
+    t.knots.insert(t.knots.insert(at, pre), tucked);
+  } else {
+    t.knots.insert(at, pre);
+  }
+  return true;
+}
+
 RAMP::Trajectory RAMP::makeRandomTrajectory(const ob::State* start) {
   Trajectory t;
   t.knots.push_back(si_->cloneState(start));
   ob::State* goal = newGoalState();
+  // The second and third members approach and wrap (tucked first, then straight), the
+  // routes GraspConnect tries first; the first is the direct motion.
+  if (population_.size() == 1 || population_.size() == 2) {
+    t.knots.push_back(goal);
+    if (insertWrap(t, population_.size() == 1)) return t;
+    t.knots.pop_back();
+  }
   // The first member is the direct motion; the others get 1-4 knots drawn around the
   // straight line, spread by the line's length, so they start out diverse yet sane.
   const unsigned interior = population_.empty() ? 0U : 1U + rng_.uniformInt(0, 3);
@@ -173,7 +203,7 @@ void RAMP::offer(Trajectory child) {
 
 void RAMP::generation() {
   ++generations_;
-  enum Operator { kInsert, kDelete, kChange, kSwap, kCrossover, kRepair, kRetarget, kCount };
+  enum Operator { kInsert, kDelete, kChange, kSwap, kCrossover, kRepair, kWrap, kRetarget, kCount };
   const auto op = static_cast<Operator>(rng_.uniformInt(0, kCount - 1));
   const Trajectory& parent = population_[static_cast<size_t>(
       rng_.uniformInt(0, static_cast<int>(population_.size()) - 1))];
@@ -302,6 +332,9 @@ void RAMP::generation() {
       child.knots.insert(child.knots.begin() + static_cast<long>(seg) + 1, knot);
       break;
     }
+    case kWrap:
+      if (insertWrap(child, rng_.uniform01() < 0.5)) break;
+      [[fallthrough]];  // no room for the knots: retarget instead
     case kRetarget:
     case kCount: {
       si_->freeState(child.knots.back());

@@ -170,10 +170,21 @@ objects:
   }
 }
 
-TEST_CASE("RAMP plans to a grasp in open and lightly cluttered scenes") {
-  // RAMP is weaker than the tree planners where the only detour passes close to the
-  // target (docs/BENCHMARKS.md has its success rates); these scenes it must solve.
+TEST_CASE("RAMP plans to a grasp in the paper's operations and lightly cluttered scenes") {
+  // Operations 2 and 3 need section 3 tucked past the can: RAMP's wrap seeds give it
+  // that (without them it solved 32 % and 38 % of runs within 1 s); 0.2 s is ample.
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  for (const char* name : {"op2_avoid_two.yaml", "op3_grasp_avoid.yaml"}) {
+    const Scene scene = loadScene(kScenes + name);
+    GraspProblem problem(scene);
+    for (int run = 0; run < 5; ++run) {
+      INFO(name << " run " << run);
+      PlanRequest request;
+      request.planner = "RAMP";
+      request.time = 0.2;
+      checkResult(scene, planGrasp(problem, request));
+    }
+  }
   std::vector<Scene> scenes{loadScene(kScenes + "op1_grasp_lift.yaml")};
   SceneGeneratorOptions options;
   options.seed = 2;

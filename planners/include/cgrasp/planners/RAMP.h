@@ -30,7 +30,11 @@
 /// chosen by binary tournament rather than uniformly, which the original's random
 /// choice lacks and a 6-D search needs for selection pressure; a further
 /// "retarget" operator redraws a member's goal from the goal region (the T-RO paper's
-/// partially specified goals); a population that has not improved for 500 generations
+/// partially specified goals); a "wrap" operator, and the second and third seeds, put the
+/// member's goal behind its pre-grasp (and a tuck before that; PreGrasp.h), the grasping
+/// structure GraspConnect uses, since a wrapping motion is certified cheaply and a tucked
+/// distal section clears obstacles a sweeping one hits (skipped on a state space that is
+/// not a ContinuumStateSpace); a population that has not improved for 500 generations
 /// keeps its best member and redraws the others; sub-populations are not used; sensing and control
 /// cycles belong to the caller (call solve() once per planning cycle).
 #pragma once
@@ -42,6 +46,8 @@
 #include <vector>
 
 namespace cgrasp {
+
+class ContinuumStateSpace;
 
 class RAMP : public ompl::base::Planner {
  public:
@@ -94,7 +100,11 @@ class RAMP : public ompl::base::Planner {
   ompl::base::State* sampleKnotNear(const ompl::base::State* centre, double distance);
   ompl::base::State* newGoalState();
   bool reanchor(const ompl::base::State* start);
+  /// Inserts the goal's pre-grasp before it (tucked, with the tuck of the knot before;
+  /// else the approach one); false when there is no room or no pre-grasp.
+  bool insertWrap(Trajectory& t, bool tuck);
 
+  const ContinuumStateSpace* continuum_ = nullptr;
   ompl::base::StateSamplerPtr sampler_;
   ompl::base::OptimizationObjectivePtr objective_;
   ompl::RNG rng_;
