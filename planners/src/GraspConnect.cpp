@@ -104,7 +104,8 @@ bool GraspConnect::wrapIsFree(const Candidate& goal, PreGrasp& pre, double curl,
   if (continuum_ == nullptr) return false;
   if (pre.wrap < 0) {
     pre.state = si_->allocState();
-    // The end first, as every motion check does: an invalid grasp has no free wrap.
+    // An invalid pre-grasp or grasp has no free wrap (the certification checks the grasp
+    // first).
     pre.wrap = makePreGrasp(*continuum_, goal.state, curl, retract, pre.state) &&
                        si_->isValid(pre.state) && certify(pre.state, goal.state)
                    ? 1
@@ -137,7 +138,8 @@ void GraspConnect::addSolution(std::vector<const ob::State*> states, const Candi
 
 ob::PlannerStatus GraspConnect::search(const ob::State* start,
                                        const ob::PlannerTerminationCondition& ptc) {
-  // The goal tree grows from each goal's approach end; its index says which goal it is.
+  // The goal tree grows from each goal's approach end; the end a path reaches says which
+  // goal it serves.
   auto roots = std::make_shared<ob::GoalStates>(si_);
   for (auto& g : goals_) {
     if (ptc) return ob::PlannerStatus::TIMEOUT;

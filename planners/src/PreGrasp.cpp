@@ -7,8 +7,8 @@ bool makePreGrasp(const ContinuumStateSpace& space, const ompl::base::State* gra
   space.copyState(out, grasp);
   const int distal = space.sectionCount() - 1;
   space.setKappa(out, distal, curl * space.kappa(grasp, distal));
-  const double s = space.length(grasp, distal);
-  space.setLength(out, distal, s - retract * (s - space.arm().section(distal).length.min));
+  const double s = space.length(grasp, distal), s_min = space.arm().section(distal).length.min;
+  space.setLength(out, distal, s_min + (1.0 - retract) * (s - s_min));  // exactly s_min at 1
   space.enforceBounds(out);  // a range that excludes the relaxed value stops short of it
   return space.distance(out, grasp) > 0.0;
 }
