@@ -49,6 +49,13 @@ bool endsOnGraspCircle(const PlanResult& r) {
   return false;
 }
 
+PlanResult planWith(GraspProblem& problem, const std::string& planner, double time) {
+  PlanRequest request;
+  request.planner = planner;
+  request.time = time;
+  return planGrasp(problem, request);
+}
+
 void checkResult(const Scene& scene, const PlanResult& r) {
   REQUIRE(r.status == PlanStatus::Exact);
   REQUIRE(r.path.size() >= 2);
@@ -138,10 +145,7 @@ TEST_CASE("stock planners plan the same problems through the same API") {
   GraspProblem problem(scene);
   for (const char* planner : {"RRTConnect", "BITstar", "KPIECE1"}) {
     INFO(planner);
-    PlanRequest request;
-    request.planner = planner;
-    request.time = 10.0;
-    checkResult(scene, planGrasp(problem, request));
+    checkResult(scene, planWith(problem, planner, 10.0));
   }
 }
 
@@ -163,10 +167,7 @@ objects:
   REQUIRE(problem.feasible());
   for (const char* planner : {"BITstar", "ABITstar"}) {
     INFO(planner);
-    PlanRequest request;
-    request.planner = planner;
-    request.time = 0.2;
-    checkResult(scene, planGrasp(problem, request));
+    checkResult(scene, planWith(problem, planner, 0.2));
   }
 }
 
@@ -179,10 +180,7 @@ TEST_CASE("RAMP plans to a grasp in the paper's operations and lightly cluttered
     GraspProblem problem(scene);
     for (int run = 0; run < 5; ++run) {
       INFO(name << " run " << run);
-      PlanRequest request;
-      request.planner = "RAMP";
-      request.time = 0.2;
-      checkResult(scene, planGrasp(problem, request));
+      checkResult(scene, planWith(problem, "RAMP", 0.2));
     }
   }
   std::vector<Scene> scenes{loadScene(kScenes + "op1_grasp_lift.yaml")};
@@ -193,10 +191,7 @@ TEST_CASE("RAMP plans to a grasp in the paper's operations and lightly cluttered
   for (const Scene& scene : scenes) {
     INFO(scene.source);
     GraspProblem problem(scene);
-    PlanRequest request;
-    request.planner = "RAMP";
-    request.time = 10.0;
-    checkResult(scene, planGrasp(problem, request));
+    checkResult(scene, planWith(problem, "RAMP", 10.0));
   }
 }
 
