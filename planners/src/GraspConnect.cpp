@@ -100,17 +100,22 @@ void GraspConnect::collectGoals(const ob::State* start) {
             [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
 }
 
-bool GraspConnect::wrapIsFree(const Candidate& goal, PreGrasp& pre, double curl, double retract) {
+bool GraspConnect::preGraspIsValid(const Candidate& goal, PreGrasp& pre, double curl,
+                                   double retract) {
   if (continuum_ == nullptr) return false;
-  if (pre.wrap < 0) {
+  if (pre.valid < 0) {
     pre.state = si_->allocState();
-    // An invalid pre-grasp or grasp has no free wrap (the certification checks the grasp
-    // first).
-    pre.wrap = makePreGrasp(*continuum_, goal.state, curl, retract, pre.state) &&
-                       si_->isValid(pre.state) && certify(pre.state, goal.state)
-                   ? 1
-                   : 0;
+    pre.valid =
+        makePreGrasp(*continuum_, goal.state, curl, retract, pre.state) && si_->isValid(pre.state)
+            ? 1
+            : 0;
   }
+  return pre.valid == 1;
+}
+
+bool GraspConnect::wrapIsFree(const Candidate& goal, PreGrasp& pre, double curl, double retract) {
+  if (!preGraspIsValid(goal, pre, curl, retract)) return false;
+  if (pre.wrap < 0) pre.wrap = certify(pre.state, goal.state) ? 1 : 0;
   return pre.wrap == 1;
 }
 
@@ -121,6 +126,10 @@ bool GraspConnect::certify(const ob::State* from, const ob::State* to) const {
 
 bool GraspConnect::approachIsFree(Candidate& goal) {
   return uncurl_ > 0.0 && wrapIsFree(goal, goal.approach, 1.0 - uncurl_, retract_);
+}
+
+bool GraspConnect::approachIsValid(Candidate& goal) {
+  return uncurl_ > 0.0 && preGraspIsValid(goal, goal.approach, 1.0 - uncurl_, retract_);
 }
 
 const ob::State* GraspConnect::approachEnd(Candidate& goal) {
@@ -172,8 +181,9 @@ ob::PlannerStatus GraspConnect::search(const ob::State* start,
 }
 
 bool GraspConnect::reachDirectly(const ob::State* start, Candidate& g, ob::State* tuck) {
-  // Approach and wrap; straight; tuck, carry and wrap.
-  if (approachIsFree(g) && si_->checkMotion(start, g.approach.state)) {
+  // Approach and wrap; straight; tuck, carry and wrap. In each route the motion most
+  // likely to be blocked goes first, and the cheap wrap last.
+  if (approachIsValid(g) && si_->checkMotion(start, g.approach.state) && approachIsFree(g)) {
     addSolution({start, g.approach.state}, g);
     return true;
   }
@@ -181,10 +191,10 @@ bool GraspConnect::reachDirectly(const ob::State* start, Candidate& g, ob::State
     addSolution({start, g.state}, g);
     return true;
   }
-  if (!(tuck_ > 0.0) || !wrapIsFree(g, g.tucked, tuck_, 1.0)) return false;
+  if (!(tuck_ > 0.0) || !preGraspIsValid(g, g.tucked, tuck_, 1.0)) return false;
   makeTuck(*continuum_, start, g.tucked.state, tuck);
   if (!si_->isValid(tuck) || !si_->checkMotion(tuck, g.tucked.state) ||
-      !si_->checkMotion(start, tuck)) {
+      !si_->checkMotion(start, tuck) || !wrapIsFree(g, g.tucked, tuck_, 1.0)) {
     return false;
   }
   addSolution({start, tuck, g.tucked.state}, g);

@@ -83,6 +83,7 @@ class GraspConnect : public ompl::base::Planner {
   /// A configuration from which a grasp is reached by its wrap alone.
   struct PreGrasp {
     ompl::base::State* state = nullptr;  ///< allocated on first use
+    int valid = -1;                      ///< -1 not checked, 0 invalid, 1 valid
     int wrap = -1;                       ///< -1 not checked, 0 blocked, 1 free
   };
   /// A goal configuration, its distance from the start and its two pre-grasps.
@@ -98,7 +99,10 @@ class GraspConnect : public ompl::base::Planner {
   /// retracted by `retract` towards the shortest) is valid and its wrap is certified.
   /// Cached in `pre`.
   bool wrapIsFree(const Candidate& goal, PreGrasp& pre, double curl, double retract);
+  /// The first half of wrapIsFree: `pre` made and valid (cached).
+  bool preGraspIsValid(const Candidate& goal, PreGrasp& pre, double curl, double retract);
   bool approachIsFree(Candidate& goal);
+  bool approachIsValid(Candidate& goal);
   /// The motion validator's full check, without its quick rejection by sampling (for
   /// motions that are mostly valid).
   bool certify(const ompl::base::State* from, const ompl::base::State* to) const;
