@@ -90,8 +90,8 @@ void GraspConnect::collectGoals(const ob::State* start) {
   for (unsigned int i = 0; i < n; ++i) {
     Candidate c;
     c.state = si_->allocState();
-    // No validity check here: every motion check starts with its end state, so an
-    // invalid goal costs no more than it would up front.
+    // No validity check here: most goals are never tried, and a tried one is checked by
+    // the first motion that ends on it (its wrap, or the straight motion).
     goal->sampleGoal(c.state);
     c.distance = si_->distance(start, c.state);
     goals_.push_back(c);
