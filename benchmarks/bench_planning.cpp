@@ -5,9 +5,8 @@
 // solve gets a termination condition checked inline, and the planners are timed on the
 // same 100 generated clutter scenes (`cgrasp generate --seed 1 --obstacles 1-4`), one
 // solve per iteration cycling through the scenes, with the same checker and goal; and the
-// paper's three operations, one scene each. Besides
-// the mean (Google Benchmark's time), each reports the median and 95th percentile of its
-// solves (`median_us`, `p95_us`).
+// paper's three operations, one scene each. Besides the mean (Google Benchmark's time),
+// each reports the median and 95th percentile of its solves (`median_us`, `p95_us`).
 #include <benchmark/benchmark.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>

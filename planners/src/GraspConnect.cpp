@@ -9,7 +9,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cgrasp/planners/PreGrasp.h"
 #include "cgrasp/state_spaces/ContinuumStateSpace.h"
 
 namespace cgrasp {
@@ -191,10 +190,11 @@ bool GraspConnect::reachDirectly(const ob::State* start, Candidate& g, ob::State
     addSolution({start, g.state}, g);
     return true;
   }
-  if (!(tuck_ > 0.0) || !preGraspIsValid(g, g.tucked, tuck_, 1.0)) return false;
+  const double tucked_retract = kTuckedPreGrasp.retract;
+  if (!(tuck_ > 0.0) || !preGraspIsValid(g, g.tucked, tuck_, tucked_retract)) return false;
   makeTuck(*continuum_, start, g.tucked.state, tuck);
   if (!si_->isValid(tuck) || !si_->checkMotion(tuck, g.tucked.state) ||
-      !si_->checkMotion(start, tuck) || !wrapIsFree(g, g.tucked, tuck_, 1.0)) {
+      !si_->checkMotion(start, tuck) || !wrapIsFree(g, g.tucked, tuck_, tucked_retract)) {
     return false;
   }
   addSolution({start, tuck, g.tucked.state}, g);

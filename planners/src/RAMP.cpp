@@ -93,7 +93,8 @@ bool RAMP::insertWrap(Trajectory& t, bool tuck) {
   if (continuum_ == nullptr || t.knots.size() - 2 + (tuck ? 2 : 1) > max_knots_) return false;
   const ob::State* goal = t.knots.back();
   ob::State* pre = si_->allocState();
-  if (!makePreGrasp(*continuum_, goal, tuck ? 0.5 : 0.25, 1.0, pre)) {
+  const PreGraspShape shape = tuck ? kTuckedPreGrasp : kApproachPreGrasp;
+  if (!makePreGrasp(*continuum_, goal, shape.curl, shape.retract, pre)) {
     si_->freeState(pre);
     return false;
   }
@@ -112,8 +113,8 @@ RAMP::Trajectory RAMP::makeRandomTrajectory(const ob::State* start) {
   Trajectory t;
   t.knots.push_back(si_->cloneState(start));
   ob::State* goal = newGoalState();
-  // The second and third members approach and wrap (tucked first, then straight), the
-  // routes GraspConnect tries first; the first is the direct motion.
+  // The second and third members approach and wrap (tucked, then through the approach
+  // pre-grasp), as GraspConnect's routes do.
   if (population_.size() == 1 || population_.size() == 2) {
     t.knots.push_back(goal);
     if (insertWrap(t, population_.size() == 1)) return t;

@@ -39,9 +39,9 @@
 
 #include <vector>
 
-namespace cgrasp {
+#include "cgrasp/planners/PreGrasp.h"
 
-class ContinuumStateSpace;
+namespace cgrasp {
 
 class GraspConnect : public ompl::base::Planner {
  public:
@@ -122,9 +122,9 @@ class GraspConnect : public ompl::base::Planner {
   std::vector<Candidate> goals_;
   unsigned int direct_attempts_ = 24;
   unsigned int via_attempts_ = 24;
-  double uncurl_ = 0.75;
-  double retract_ = 1.0;
-  double tuck_ = 0.5;
+  double uncurl_ = 1.0 - kApproachPreGrasp.curl;
+  double retract_ = kApproachPreGrasp.retract;
+  double tuck_ = kTuckedPreGrasp.curl;
   double range_ = 0.0;
   int last_phase_ = 0;
 };

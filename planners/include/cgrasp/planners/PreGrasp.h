@@ -15,6 +15,18 @@
 
 namespace cgrasp {
 
+/// How a pre-grasp differs from its grasp: the distal curvature scaled by `curl`, the
+/// distal length moved by the fraction `retract` towards the shortest.
+struct PreGraspShape {
+  double curl;
+  double retract;
+};
+/// The approach pre-grasp: shortest, a quarter of the grasp's curvature.
+constexpr PreGraspShape kApproachPreGrasp{0.25, 1.0};
+/// The tucked pre-grasp: shortest, half the grasp's curvature (compact enough to be
+/// carried past obstacles a sweeping distal section would hit).
+constexpr PreGraspShape kTuckedPreGrasp{0.5, 1.0};
+
 /// Writes to `out` the grasp with its distal curvature scaled by `curl` and its distal
 /// length moved by the fraction `retract` towards the shortest, clamped to the ranges.
 /// Returns false when that is the grasp itself (no wrap to make).
