@@ -14,7 +14,9 @@
 #include "SceneDrawing.h"
 #include "cgrasp/demo_data.h"
 #include "cgrasp/hw/TimeParameterization.h"
+#include "cgrasp/hw/TrajectoryFollower.h"
 #include "cgrasp/hw/TrajectorySink.h"
+#include "cgrasp/hw/UdpArm.h"
 #include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
 #include "cgrasp/perception/Camera.h"
@@ -94,13 +96,19 @@ int runDemo(const DemoOptions& o) {
   // 5. Time parameterisation and execution.
   const TimeParameterizer timer(scene.arm);
   const Trajectory trajectory = timer.parameterize(plan.path, 0.01);
-  CsvTrajectoryWriter(o.trajectory).send(trajectory);
+  writeTrajectoryCsv(trajectory, o.trajectory);
   if (!o.udp.empty()) {
-    const auto colon = o.udp.rfind(':');
-    if (colon == std::string::npos)
-      throw InputError("--udp: expected HOST:PORT, got '" + o.udp + "'");
-    UdpSetpointStreamer(o.udp.substr(0, colon), std::stoi(o.udp.substr(colon + 1)))
-        .send(trajectory);
+    // The arm's controller (`cgrasp arm-sim` or the real box) is driven as `execute` does.
+    UdpArm arm(scene.arm, parseUdpEndpoint(o.udp, "--udp"));
+    const HardwareStatus configured = arm.configure();
+    if (!configured.isOk()) throw InputError("--udp: " + configured.reason());
+    SteadyClock clock;
+    const FollowReport report = TrajectoryFollower(arm, clock).follow(trajectory);
+    if (!report.reached()) {
+      std::cerr << "cgrasp: demo: execution aborted (" << toString(report.outcome)
+                << "): " << report.message << '\n';
+      return kNoSolution;
+    }
   }
 
   // The picture: what was detected, the grasp circles and the arm along its path.
@@ -165,7 +173,8 @@ void addDemoCommand(CLI::App& app, int* result) {
   demo->add_option("--svg", o->svg, "Where to write the picture")->capture_default_str();
   demo->add_option("--trajectory", o->trajectory, "Where to write the timed trajectory (CSV)")
       ->capture_default_str();
-  demo->add_option("--udp", o->udp, "Also stream the setpoints to HOST:PORT (UDP)");
+  demo->add_option("--udp", o->udp,
+                   "Also drive the arm whose controller listens at HOST:PORT (§8)");
   demo->add_option("--seed", o->seed, "Random seed")->capture_default_str();
   demo->add_flag("--json", o->json, "Print JSON");
   bind(demo, result, [o]() { return runDemo(*o); });

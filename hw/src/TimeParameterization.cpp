@@ -14,15 +14,9 @@ std::vector<SectionRateLimits> limitsFromArm(const Arm& arm, double ramp_time) {
     throw InputError("ramp time must be a positive number of seconds");
   }
   std::vector<SectionRateLimits> out;
-  for (int i = 0; i < arm.sectionCount(); ++i) {
-    const SectionSpec& s = arm.section(i);
-    if (!std::isfinite(s.kappa_rate) || !std::isfinite(s.length_rate)) {
-      throw InputError("arm '" + arm.name() + "': sections[" + std::to_string(i) +
-                       "] needs kappa_rate and length_rate to time a trajectory");
-    }
-    const double phi_rate = std::isfinite(s.phi_rate) ? s.phi_rate : 1.0;
-    out.push_back({s.kappa_rate, s.length_rate, phi_rate, s.kappa_rate / ramp_time,
-                   s.length_rate / ramp_time, phi_rate / ramp_time});
+  for (const SectionSpec& s : arm.sections()) {
+    out.push_back({s.kappa_rate, s.length_rate, s.phi_rate, s.kappa_rate / ramp_time,
+                   s.length_rate / ramp_time, s.phi_rate / ramp_time});
   }
   return out;
 }
@@ -84,6 +78,7 @@ Trajectory TimeParameterizer::parameterize(const std::vector<Configuration>& pat
     throw InputError("trajectory: the control period must be a positive number of seconds");
   }
   Trajectory out;
+  out.period = period;
   out.waypoint_times.push_back(0.0);
   std::vector<Profile> profiles;
   for (size_t k = 0; k + 1 < path.size(); ++k) {

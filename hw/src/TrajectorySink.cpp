@@ -1,76 +1,70 @@
 #include "cgrasp/hw/TrajectorySink.h"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <iomanip>
-#include <stdexcept>
-#include <thread>
-#include <vector>
 
 #include "cgrasp/kinematics/InputError.h"
 
 namespace cgrasp {
 
-CsvTrajectoryWriter::CsvTrajectoryWriter(std::string path) : path_(std::move(path)) {}
+namespace {
+std::ofstream openForWriting(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write trajectory file");
+  out << std::setprecision(12);
+  return out;
+}
 
-void CsvTrajectoryWriter::send(const Trajectory& trajectory) {
-  std::ofstream out(path_);
-  if (!out) throw InputError(path_ + ": cannot write trajectory file");
+void list(std::ostream& out, const SectionVector& v) {
+  out << '[';
+  for (int i = 0; i < v.size(); ++i) out << (i ? ", " : "") << v[i];
+  out << ']';
+}
+}  // namespace
+
+void writeTrajectoryCsv(const Trajectory& trajectory, const std::string& path) {
+  std::ofstream out = openForWriting(path);
   const int n = trajectory.points.empty() ? 0 : trajectory.points.front().q.sections();
   out << "time";
-  for (int i = 1; i <= n; ++i) out << ",kappa" << i << ",length" << i;
-  for (int i = 1; i <= n; ++i) out << ",kappa_rate" << i << ",length_rate" << i;
-  out << '\n' << std::setprecision(12);
+  for (int i = 1; i <= n; ++i) out << ",kappa" << i << ",length" << i << ",phi" << i;
+  for (int i = 1; i <= n; ++i) out << ",kappa_rate" << i << ",length_rate" << i << ",phi_rate" << i;
+  out << '\n';
   for (const auto& p : trajectory.points) {
     out << p.time;
-    for (int i = 0; i < n; ++i) out << ',' << p.q.kappa[i] << ',' << p.q.length[i];
-    for (int i = 0; i < n; ++i) out << ',' << p.rate.kappa[i] << ',' << p.rate.length[i];
+    for (int i = 0; i < n; ++i)
+      out << ',' << p.q.kappa[i] << ',' << p.q.length[i] << ',' << p.q.phi[i];
+    for (int i = 0; i < n; ++i)
+      out << ',' << p.rate.kappa[i] << ',' << p.rate.length[i] << ',' << p.rate.phi[i];
     out << '\n';
   }
-  if (!out) throw InputError(path_ + ": cannot write trajectory file");
+  if (!out) throw InputError(path + ": cannot write trajectory file");
 }
 
-UdpSetpointStreamer::UdpSetpointStreamer(std::string host, int port, bool realtime)
-    : host_(std::move(host)), port_(port), realtime_(realtime) {
-  if (port_ <= 0 || port_ > 65535)
-    throw InputError("udp port " + std::to_string(port_) + " is not valid");
-  in_addr probe{};
-  if (inet_pton(AF_INET, host_.c_str(), &probe) != 1) {
-    throw InputError("udp host '" + host_ + "' is not a numeric IPv4 address");
+void writeTrajectoryJson(const Trajectory& trajectory, const std::string& path) {
+  std::ofstream out = openForWriting(path);
+  out << "{\"period\": " << trajectory.period << ", \"duration\": " << trajectory.duration()
+      << ", \"waypoint_times\": [";
+  for (size_t k = 0; k < trajectory.waypoint_times.size(); ++k)
+    out << (k ? ", " : "") << trajectory.waypoint_times[k];
+  out << "],\n \"points\": [";
+  for (size_t k = 0; k < trajectory.points.size(); ++k) {
+    const TrajectoryPoint& p = trajectory.points[k];
+    out << (k ? ",\n  " : "\n  ") << "{\"time\": " << p.time << ", \"kappa\": ";
+    list(out, p.q.kappa);
+    out << ", \"length\": ";
+    list(out, p.q.length);
+    out << ", \"phi\": ";
+    list(out, p.q.phi);
+    out << ", \"kappa_rate\": ";
+    list(out, p.rate.kappa);
+    out << ", \"length_rate\": ";
+    list(out, p.rate.length);
+    out << ", \"phi_rate\": ";
+    list(out, p.rate.phi);
+    out << '}';
   }
-  socket_ = ::socket(AF_INET, SOCK_DGRAM, 0);
-  if (socket_ < 0) throw std::runtime_error(std::string("udp socket: ") + std::strerror(errno));
-}
-
-UdpSetpointStreamer::~UdpSetpointStreamer() {
-  if (socket_ >= 0) ::close(socket_);
-}
-
-void UdpSetpointStreamer::send(const Trajectory& trajectory) {
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_port = htons(static_cast<uint16_t>(port_));
-  inet_pton(AF_INET, host_.c_str(), &to.sin_addr);
-  const auto begin = std::chrono::steady_clock::now();
-  std::vector<double> packet;
-  double sequence = 0.0;
-  for (const auto& p : trajectory.points) {
-    if (realtime_) std::this_thread::sleep_until(begin + std::chrono::duration<double>(p.time));
-    packet.assign({sequence++, p.time});
-    for (int i = 0; i < p.q.sections(); ++i) packet.push_back(p.q.kappa[i]);
-    for (int i = 0; i < p.q.sections(); ++i) packet.push_back(p.q.length[i]);
-    const auto bytes = static_cast<ssize_t>(packet.size() * sizeof(double));
-    if (::sendto(socket_, packet.data(), static_cast<size_t>(bytes), 0,
-                 reinterpret_cast<const sockaddr*>(&to), sizeof(to)) != bytes) {
-      throw std::runtime_error(std::string("udp send to ") + host_ + ": " + std::strerror(errno));
-    }
-  }
+  out << "]}\n";
+  if (!out) throw InputError(path + ": cannot write trajectory file");
 }
 
 }  // namespace cgrasp

@@ -86,9 +86,13 @@ Arm::Arm(std::string name, std::vector<SectionSpec> sections)
     }
     if (sec.phi) requireFiniteRange(*sec.phi, where + ".phi");
     for (double rate : {sec.kappa_rate, sec.length_rate, sec.phi_rate}) {
-      if (std::isnan(rate) || rate <= 0.0)
-        throw InputError(where + ": rate limits must be positive");
+      if (!std::isfinite(rate) || rate <= 0.0)
+        throw InputError(where + ": rate limits must be positive finite numbers");
     }
+    if (!std::isfinite(sec.time_constant) || sec.time_constant < 0.0)
+      throw InputError(where + ".time_constant: must be a finite non-negative number");
+    if (!std::isfinite(sec.dead_time) || sec.dead_time < 0.0)
+      throw InputError(where + ".dead_time: must be a finite non-negative number");
     validateCoupledLimits(sec.coupled_limits, where + ".coupled_limits");
   }
 }

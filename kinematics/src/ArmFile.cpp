@@ -78,7 +78,7 @@ class ArmParser : private detail::YamlReader {
     if (!node.IsMap()) fail(where, "expected a mapping");
     checkKeys(node, where,
               {"kappa", "length", "radius", "phi", "kappa_rate", "length_rate", "phi_rate",
-               "coupled_limits"});
+               "time_constant", "dead_time", "coupled_limits"});
     SectionSpec spec;
     for (const char* required : {"kappa", "length", "radius"}) {
       if (!node[required]) fail(where + "." + required, "missing");
@@ -97,6 +97,13 @@ class ArmParser : private detail::YamlReader {
     rate("kappa_rate", spec.kappa_rate);
     rate("length_rate", spec.length_rate);
     rate("phi_rate", spec.phi_rate);
+    auto delay = [&](const char* key, double& out) {
+      if (!node[key]) return;
+      out = number(node[key], where + "." + key);
+      if (out < 0.0) fail(where + "." + key, "must not be negative");
+    };
+    delay("time_constant", spec.time_constant);
+    delay("dead_time", spec.dead_time);
     if (const YAML::Node poly = node["coupled_limits"]) {
       const std::string key = where + ".coupled_limits";
       if (!poly.IsSequence()) fail(key, "expected a list of [kappa, length] vertices");

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "cgrasp/hw/TimeParameterization.h"
+#include "cgrasp/hw/TrajectoryCheck.h"
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/InputError.h"
 
@@ -60,12 +61,37 @@ TEST_CASE("setpoints stay on the straight segments, within every limit, ending a
   }
 }
 
-TEST_CASE("timing needs rate limits and a sane period") {
+TEST_CASE("an arm file without rate keys is timed with the documented defaults") {
   const Arm bare =
       parseArm("sections:\n  - {kappa: [0, 1], length: [0.2, 0.4], radius: 0.03}\n", "bare.yaml");
-  CHECK_THROWS_AS(TimeParameterizer(bare), InputError);
+  const TimeParameterizer timer(bare, 0.5);
+  // 0.5 of curvature at the default 0.5 /(m s), accelerating for 0.5 s: T = d/v + ramp.
+  CHECK(timer.segmentDuration({{0.0}, {0.3}}, {{0.5}, {0.3}}) == Approx(0.5 / 0.5 + 0.5));
+  CHECK(timer.limits()[0].kappa_rate == kDefaultKappaRate);
+  CHECK(timer.limits()[0].phi_rate == kDefaultPhiRate);
+}
+
+TEST_CASE("timing needs a path and a sane period") {
   const TimeParameterizer timer(loadArm("octarm"));
   CHECK_THROWS_AS(timer.parameterize({}, 0.01), InputError);
   CHECK_THROWS_AS(timer.parameterize(kPath, 0.0), InputError);
+  CHECK_THROWS_AS(TimeParameterizer(loadArm("octarm"), 0.0), InputError);
   CHECK(timer.parameterize({kPath[0]}, 0.01).points.size() == 1);
+}
+
+TEST_CASE("the pre-send check names the waypoint or setpoint and the variable") {
+  const Arm arm = loadArm("octarm");
+  const TimeParameterizer timer(arm);
+  const Trajectory good = timer.parameterize(kPath, 0.01);
+  CHECK_NOTHROW(checkTrajectory(arm, kPath, good));
+  std::vector<Configuration> out = kPath;
+  out[2].length[1] = 0.5;  // section 2 is at most 0.44 m
+  CHECK_THROWS_WITH(checkTrajectory(arm, out, good),
+                    Catch::Contains("waypoint 2") && Catch::Contains("length[1]"));
+  // The same path timed for an arm twice as fast breaks this arm's kappa rates.
+  std::vector<SectionSpec> fast = arm.sections();
+  for (auto& s : fast) s.kappa_rate *= 2.0;
+  const Trajectory rushed = TimeParameterizer(Arm("fast", fast)).parameterize(kPath, 0.01);
+  CHECK_THROWS_WITH(checkTrajectory(arm, kPath, rushed),
+                    Catch::Contains("setpoint") && Catch::Contains("kappa["));
 }

@@ -1,11 +1,10 @@
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "cgrasp/hw/TrajectorySink.h"
@@ -20,54 +19,57 @@ Trajectory sampleTrajectory() {
   return timer.parameterize(
       {{{0.0, 3.5, 0.0}, {0.30, 0.30, 0.40}}, {{0.5, 3.6, 1.0}, {0.31, 0.30, 0.40}}}, 0.05);
 }
+
+/// A file name no parallel test shares.
+std::string uniqueName(const std::string& stem) {
+  return stem + "_" + std::to_string(::getpid()) + "_" +
+         std::to_string(reinterpret_cast<uintptr_t>(&stem) & 0xFFFFu);
+}
 }  // namespace
 
-TEST_CASE("the CSV writer writes one row per setpoint") {
+TEST_CASE("the CSV writer writes one row per setpoint, phi and every rate included") {
   const Trajectory traj = sampleTrajectory();
-  const std::string path = "test_trajectory.csv";
-  CsvTrajectoryWriter(path).send(traj);
+  const std::string path = uniqueName("test_trajectory") + ".csv";
+  writeTrajectoryCsv(traj, path);
   std::ifstream in(path);
   std::string header, line;
   std::getline(in, header);
-  CHECK(header.rfind("time,kappa1,length1,kappa2", 0) == 0);
+  CHECK(header ==
+        "time,kappa1,length1,phi1,kappa2,length2,phi2,kappa3,length3,phi3,"
+        "kappa_rate1,length_rate1,phi_rate1,kappa_rate2,length_rate2,phi_rate2,"
+        "kappa_rate3,length_rate3,phi_rate3");
   size_t rows = 0;
   double last_time = -1;
   while (std::getline(in, line)) {
-    const double t = std::stod(line.substr(0, line.find(',')));
-    CHECK(t > last_time);
-    last_time = t;
+    std::stringstream cells(line);
+    std::vector<double> values;
+    for (std::string cell; std::getline(cells, cell, ',');) values.push_back(std::stod(cell));
+    REQUIRE(values.size() == 19);
+    CHECK(values[0] > last_time);
+    CHECK(values[7] == Approx(traj.points[rows].q.kappa[2]));
+    CHECK(values[1 + 9 + 6] == Approx(traj.points[rows].rate.kappa[2]));
+    last_time = values[0];
     ++rows;
   }
   CHECK(rows == traj.points.size());
   std::remove(path.c_str());
-  CHECK_THROWS_AS(CsvTrajectoryWriter("/nonexistent/dir/x.csv").send(traj), InputError);
+  CHECK_THROWS_AS(writeTrajectoryCsv(traj, "/nonexistent/dir/x.csv"), InputError);
 }
 
-TEST_CASE("the UDP streamer delivers every setpoint over loopback") {
-  const int receiver = ::socket(AF_INET, SOCK_DGRAM, 0);
-  REQUIRE(receiver >= 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = 0;
-  inet_pton(AF_INET, "127.0.0.1", &addr.sin_addr);
-  REQUIRE(::bind(receiver, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0);
-  socklen_t len = sizeof(addr);
-  REQUIRE(::getsockname(receiver, reinterpret_cast<sockaddr*>(&addr), &len) == 0);
-  timeval timeout{2, 0};
-  setsockopt(receiver, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof(timeout));
-
+TEST_CASE("the JSON writer writes the same trajectory") {
   const Trajectory traj = sampleTrajectory();
-  UdpSetpointStreamer("127.0.0.1", ntohs(addr.sin_port), false).send(traj);
-  for (size_t k = 0; k < traj.points.size(); ++k) {
-    double packet[2 + 6];
-    const ssize_t got = ::recv(receiver, packet, sizeof(packet), 0);
-    REQUIRE(got == static_cast<ssize_t>(sizeof(packet)));
-    CHECK(packet[0] == static_cast<double>(k));
-    CHECK(packet[1] == traj.points[k].time);
-    CHECK(packet[2 + 2] == traj.points[k].q.kappa[2]);
-    CHECK(packet[2 + 3 + 1] == traj.points[k].q.length[1]);
-  }
-  ::close(receiver);
-  CHECK_THROWS_AS(UdpSetpointStreamer("localhost", 9000), InputError);
-  CHECK_THROWS_AS(UdpSetpointStreamer("127.0.0.1", 0), InputError);
+  const std::string path = uniqueName("test_trajectory") + ".json";
+  writeTrajectoryJson(traj, path);
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  CHECK(j["period"].get<double>() == 0.05);
+  CHECK(j["duration"].get<double>() == Approx(traj.duration()));
+  REQUIRE(j["points"].size() == traj.points.size());
+  const auto& last = j["points"].back();
+  CHECK(last["time"].get<double>() == Approx(traj.points.back().time));
+  CHECK(last["kappa"][2].get<double>() == Approx(1.0));
+  CHECK(last["phi"].size() == 3);
+  CHECK(last["length_rate"][0].get<double>() == 0.0);
+  std::remove(path.c_str());
+  CHECK_THROWS_AS(writeTrajectoryJson(traj, "/nonexistent/dir/x.json"), InputError);
 }

@@ -55,7 +55,11 @@ TEST_CASE("a good arm file parses with its optional keys") {
   const Arm arm = parseArm(kGood, "arm.yaml");
   CHECK(arm.name() == "test");
   CHECK(arm.section(1).kappa_rate == 2.0);
-  CHECK(std::isinf(arm.section(0).kappa_rate));
+  // Keys left out take the documented defaults, so a minimal arm file drives every command.
+  CHECK(arm.section(0).kappa_rate == kDefaultKappaRate);
+  CHECK(arm.section(0).length_rate == kDefaultLengthRate);
+  CHECK(arm.section(0).time_constant == kDefaultTimeConstant);
+  CHECK(arm.section(0).dead_time == 0.0);
 }
 
 TEST_CASE("bad arm files are one-line errors naming file, key and value") {

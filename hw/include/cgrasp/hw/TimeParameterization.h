@@ -33,13 +33,14 @@ struct TrajectoryPoint {
 struct Trajectory {
   std::vector<double> waypoint_times;   ///< time at which each path waypoint is reached
   std::vector<TrajectoryPoint> points;  ///< setpoints at the control period, last one at rest
+  double period = 0.01;                 ///< s between setpoints (the last may come sooner)
   double duration() const { return waypoint_times.empty() ? 0.0 : waypoint_times.back(); }
 };
 
 class TimeParameterizer {
  public:
   /// Limits from the arm file's rate keys; accelerations default to reaching the rate
-  /// limit in `ramp_time` seconds. Throws InputError if a section has no finite rate.
+  /// limit in `ramp_time` seconds (arm files without rate keys get their defaults).
   explicit TimeParameterizer(const Arm& arm, double ramp_time = 0.5);
   /// Explicit limits, one entry per section.
   TimeParameterizer(const Arm& arm, std::vector<SectionRateLimits> limits);

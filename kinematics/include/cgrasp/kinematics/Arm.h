@@ -23,6 +23,12 @@ struct Range {
   double maxAbs() const;  ///< largest |v| over the range
 };
 
+/// Defaults of the optional arm-file keys (docs/HARDWARE.md): a slow pneumatic section.
+constexpr double kDefaultKappaRate = 0.5;     ///< 1/(m s)
+constexpr double kDefaultLengthRate = 0.02;   ///< m/s
+constexpr double kDefaultPhiRate = 1.0;       ///< rad/s
+constexpr double kDefaultTimeConstant = 0.2;  ///< s: settles to 1 % within a second
+
 /// Limits and geometry of one section.
 struct SectionSpec {
   Range kappa;          ///< curvature range, 1/m
@@ -30,10 +36,16 @@ struct SectionSpec {
   double radius = 0.0;  ///< tube radius of the section's body, m
   /// Twist range (rad) of a spatial arm's section; absent for a planar section.
   std::optional<Range> phi;
-  /// Actuation rate limits used by time parameterisation (1/(m s), m/s, rad/s).
-  double kappa_rate = std::numeric_limits<double>::infinity();
-  double length_rate = std::numeric_limits<double>::infinity();
-  double phi_rate = std::numeric_limits<double>::infinity();
+  /// Actuation rate limits (1/(m s), m/s, rad/s): time parameterisation keeps within them
+  /// and the arm's controller refuses setpoints that exceed them (CONVENTIONS.md §8). The
+  /// defaults are the shipped OctArm's slow pneumatic rates (docs/HARDWARE.md).
+  double kappa_rate = kDefaultKappaRate;
+  double length_rate = kDefaultLengthRate;
+  double phi_rate = kDefaultPhiRate;
+  /// Actuator response: each variable follows its setpoint through a first-order lag of
+  /// this time constant (s) after a pure dead time (s). Used by the simulated arms.
+  double time_constant = kDefaultTimeConstant;
+  double dead_time = 0.0;
   /// Coupled limits: a convex polygon of admissible (kappa, length) pairs, counter-
   /// clockwise. Empty means the box kappa x length. The OctArm cannot reach extreme
   /// curvature and extreme length together (paper, Sec. VI), which a box cannot express.

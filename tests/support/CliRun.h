@@ -1,0 +1,62 @@
+/// \file CliRun.h
+/// Runs the cgrasp command line from a test: exit code, stdout and stderr. stderr goes
+/// to a file of its own (mkstemp), so that parallel `ctest -j` runs never share one.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace cgrasp::test {
+
+struct CliResult {
+  int code = -1;
+  std::string out, err;
+};
+
+/// A fresh, empty temporary file (mkstemp); the caller may remove it.
+inline std::string uniqueTempFile(const std::string& stem, const std::string& suffix = "") {
+  std::string pattern =
+      (std::filesystem::temp_directory_path() / (stem + "_XXXXXX" + suffix)).string();
+  const int fd = ::mkstemps(pattern.data(), static_cast<int>(suffix.size()));
+  if (fd < 0) throw std::runtime_error("mkstemps failed for " + pattern);
+  ::close(fd);
+  return pattern;
+}
+
+/// Writes `text` to a fresh temporary file and returns its path.
+inline std::string writeTempFile(const std::string& stem, const std::string& suffix,
+                                 const std::string& text) {
+  const std::string path = uniqueTempFile(stem, suffix);
+  std::ofstream(path) << text;
+  return path;
+}
+
+/// Runs `cgrasp ARGS` (ARGS as a shell would split them).
+inline CliResult runCli(const std::string& args) {
+  const std::string err_path = uniqueTempFile("cgrasp_stderr", ".txt");
+  const std::string cmd = std::string(CGRASP_CLI) + " " + args + " 2>" + err_path;
+  CliResult r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (pipe == nullptr) throw std::runtime_error("popen failed: " + cmd);
+  char buf[4096];
+  size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err_path);
+  std::stringstream text;
+  text << e.rdbuf();
+  r.err = text.str();
+  std::filesystem::remove(err_path);
+  return r;
+}
+
+}  // namespace cgrasp::test
