@@ -144,7 +144,7 @@ std::vector<Configuration> readConfigurations(const std::string& path, const Arm
     if (!e.is_object())
       throw InputError(where + ": expected {\"kappa\": [...], \"length\": [...]}");
     for (const auto& item : e.items()) {
-      if (item.key() != "kappa" && item.key() != "length") {
+      if (item.key() != "kappa" && item.key() != "length" && item.key() != "phi") {
         throw InputError(where + "." + item.key() + ": unknown key");
       }
     }
@@ -153,10 +153,13 @@ std::vector<Configuration> readConfigurations(const std::string& path, const Arm
     const int n = arm.sectionCount();
     const std::vector<double> kappa = numberList(e["kappa"], where + ".kappa", n);
     const std::vector<double> length = numberList(e["length"], where + ".length", n);
+    const std::vector<double> phi = e.contains("phi") ? numberList(e["phi"], where + ".phi", n)
+                                                       : std::vector<double>(size_t(n), 0.0);
     Configuration q(n);
     for (int i = 0; i < n; ++i) {
       q.kappa[i] = kappa[static_cast<size_t>(i)];
       q.length[i] = length[static_cast<size_t>(i)];
+      q.phi[i] = phi[static_cast<size_t>(i)];
     }
     out.push_back(q);
   }

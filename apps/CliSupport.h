@@ -37,7 +37,8 @@ Configuration configurationFromOptions(const Arm& arm, const std::vector<double>
 
 nlohmann::json toJson(const Eigen::Vector2d& p);
 
-/// Configurations from a JSON file: a list of {"kappa": [...], "length": [...]}, or the
+/// Configurations from a JSON file: a list of {"kappa": [...], "length": [...]} (and
+/// "phi": [...] for a spatial arm), or the
 /// output of `cgrasp plan --json` (its "path"). Throws InputError naming file and entry.
 std::vector<Configuration> readConfigurations(const std::string& path, const Arm& arm);
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 
@@ -133,9 +134,10 @@ int runExecute(const ExecuteOptions& o) {
   if (o.json) {
     printJson(out);
   } else if (report.reached()) {
+    std::cout << std::fixed << std::setprecision(2);
     std::cout << "reached the final waypoint: " << report.setpoints << " setpoints over "
-              << report.elapsed << " s, tracking error max " << report.max_tracking_error * 1e3
-              << " mm, rms " << report.rms_tracking_error * 1e3 << " mm, " << report.late_ticks
+              << report.elapsed << " s, tracking error max " << std::setprecision(1)
+              << report.max_tracking_error * 1e3 << " mm, rms " << report.rms_tracking_error * 1e3 << " mm, " << report.late_ticks
               << " late ticks\n";
   }
   if (!report.reached()) {
