@@ -3,6 +3,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <algorithm>
 #include <chrono>
 
 namespace cgrasp {
@@ -77,21 +78,34 @@ PlanResult planGrasp(GraspProblem& problem, const PlanRequest& request) {
   for (size_t i = 0; i < path.getStateCount(); ++i) {
     result.path.push_back(problem.space()->configuration(path.getState(i)));
   }
-  t0 = std::chrono::steady_clock::now();
-  const bool verified = verifyGraspPath(problem, result.path);
-  result.timings.verification = secondsSince(t0);
-  if (!verified) {
-    result.status = PlanStatus::Failed;
-    result.reason = "the path failed verification";
-    return result;
-  }
   // Report the ends exactly: the first state is the scene's start and the last a stored
-  // grasping configuration, up to the rounding of the state space's scaled coordinates.
-  result.path.front() = problem.scene().start;
+  // grasping configuration; the planner's own ends differ by the rounding of the state
+  // space's scaled coordinates at most. What is verified is what is returned.
+  result.planner_start = result.path.front();
+  result.planner_end = result.path.back();
   const ob::State* last = path.getState(path.getStateCount() - 1);
   const size_t goal_index = problem.goal()->nearestGoal(last);
   const auto& entry = problem.goal()->entries()[goal_index];
+  result.path.front() = problem.scene().start;
   result.path.back() = entry.grasp.q;
+  auto largestChange = [](const Configuration& a, const Configuration& b) {
+    return std::max({(a.kappa - b.kappa).cwiseAbs().maxCoeff(),
+                     (a.length - b.length).cwiseAbs().maxCoeff(),
+                     (a.phi - b.phi).cwiseAbs().maxCoeff()});
+  };
+  result.end_snap = std::max(largestChange(result.planner_start, result.path.front()),
+                             largestChange(result.planner_end, result.path.back()));
+  t0 = std::chrono::steady_clock::now();
+  const bool verified = result.end_snap <= kMaxEndSnap && verifyGraspPath(problem, result.path);
+  result.timings.verification = secondsSince(t0);
+  if (!verified) {
+    result.status = PlanStatus::Failed;
+    result.reason = result.end_snap > kMaxEndSnap
+                        ? "the planner's path does not end on a stored grasp"
+                        : "the path failed verification";
+    result.path.clear();
+    return result;
+  }
   result.grasp_case = entry.grasp.grasp_case;
   result.circles = problem.graspSets()[static_cast<size_t>(entry.set_index)].circles;
   result.length = path.length();

@@ -1,6 +1,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 #include <catch2/catch.hpp>
 
 #include "cgrasp/kinematics/ArmFile.h"
@@ -34,15 +35,14 @@ bool denselyValid(const Scene& scene, const std::vector<Configuration>& path) {
   return true;
 }
 
-// Section 3 lies on one of the grasp circles, checked by forward kinematics.
-bool endsOnGraspCircle(const PlanResult& r) {
-  const Configuration& q = r.path.back();
+// Section 3 of q lies on one of the grasp circles, checked by forward kinematics.
+bool onGraspCircle(const PlanResult& r, const Configuration& q) {
   const auto tips = planarTips(q);
   for (const ObjectCircle& c : r.circles) {
     bool on = true;
     for (int k = 0; k <= 8; ++k) {
       const PlanarPose p = advance(tips[2], q.kappa[2], q.length[2] * k / 8.0);
-      on = on && std::abs((p.point - c.center).norm() - c.radius) < 1e-9;
+      on = on && std::abs((p.point - c.center).norm() - c.radius) < 1e-8;
     }
     if (on) return true;
   }
@@ -59,11 +59,18 @@ PlanResult planWith(GraspProblem& problem, const std::string& planner, double ti
 void checkResult(const Scene& scene, const PlanResult& r) {
   REQUIRE(r.status == PlanStatus::Exact);
   REQUIRE(r.path.size() >= 2);
-  CHECK((r.path.front().kappa - scene.start.kappa).norm() == 0.0);
-  CHECK((r.path.front().length - scene.start.length).norm() == 0.0);
+  // The planner's own ends, before the snap: at the start and on a grasp circle, up to the
+  // rounding that the snap removes.
+  CHECK((r.planner_start.kappa - scene.start.kappa).cwiseAbs().maxCoeff() <= kMaxEndSnap);
+  CHECK((r.planner_start.length - scene.start.length).cwiseAbs().maxCoeff() <= kMaxEndSnap);
+  CHECK(onGraspCircle(r, r.planner_end));
+  CHECK(r.end_snap <= kMaxEndSnap);
+  CHECK((r.planner_end.kappa - r.path.back().kappa).cwiseAbs().maxCoeff() <= r.end_snap);
   CHECK(r.grasp_case >= 1);
   CHECK(r.grasp_case <= 10);
-  CHECK(endsOnGraspCircle(r));
+  // What is returned: exactly the start, exactly on the circle, densely valid.
+  CHECK((r.path.front().kappa - scene.start.kappa).norm() == 0.0);
+  CHECK(onGraspCircle(r, r.path.back()));
   CHECK(denselyValid(scene, r.path));
 }
 }  // namespace
@@ -213,8 +220,12 @@ TEST_CASE("simplification keeps the ends and never lengthens the path") {
     problem.space()->setConfiguration(state.get(), q);
     path.append(state.get());
   }
+  const double length_before = path.length();
   const SimplifyReport report = simplifyGraspPath(path, problem.goal().get());
-  CHECK(report.length_after <= report.length_before + 1e-12);
+  // Against lengths measured here, not the report's own arithmetic.
+  CHECK(report.length_before == Approx(length_before));
+  CHECK(path.length() <= length_before + 1e-12);
+  CHECK(path.length() < 0.95 * length_before);  // an RRT path always has slack to lose
   CHECK(report.length_after == Approx(path.length()));
   std::vector<Configuration> simplified;
   for (size_t i = 0; i < path.getStateCount(); ++i) {
@@ -290,4 +301,64 @@ TEST_CASE("infeasible scenes are reported with a reason, not planned") {
   GraspProblem blocked(walled);
   CHECK_FALSE(blocked.feasible());
   CHECK_THAT(blocked.reason(), Catch::Matchers::Contains("collides"));
+}
+
+TEST_CASE("no planned path is thrown away by its verification, over generated clutter") {
+  // The scenes go through their YAML text as a user's do (`cgrasp generate` then `plan`):
+  // rounded coordinates put grasps a hair from the target, where the two checkMotion
+  // overloads once disagreed (2 % of runs failed verification).
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  SceneGeneratorOptions options;
+  options.seed = 1;
+  options.min_obstacles = 1;
+  options.max_obstacles = 12;
+  const Arm arm = loadArm("octarm");
+  const auto scenes = generateScenes(arm, 70, options);
+  int failures = 0;
+  for (size_t k = 0; k < scenes.size(); ++k) {
+    const Scene scene = parseScene(sceneToYaml(scenes[k].scene, "octarm", ""), "scene.yaml", ".");
+    GraspProblem problem(scene);
+    for (int run = 1; run <= 3; ++run) {  // the planners' random streams go on between runs
+      const PlanResult r = planGrasp(problem, PlanRequest{});
+      INFO("scene " << k << " run " << run << ": " << r.reason);
+      CHECK(r.status == PlanStatus::Exact);
+      failures += r.status != PlanStatus::Exact;
+    }
+  }
+  CHECK(failures == 0);
+}
+
+TEST_CASE("both checkMotion overloads judge every motion alike") {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  SceneGeneratorOptions options;
+  options.seed = 5;
+  options.max_obstacles = 8;
+  const auto scenes = generateScenes(loadArm("octarm"), 12, options);
+  ompl::RNG rng(11);
+  int disagreements = 0, valid = 0;
+  for (const auto& generated : scenes) {
+    GraspProblem problem(generated.scene);
+    const auto si = problem.simpleSetup()->getSpaceInformation();
+    ompl::base::ScopedState<> a(problem.space()), b(problem.space()), last(problem.space());
+    const auto& goals = problem.goal()->entries();
+    for (int trial = 0; trial < 60; ++trial) {
+      // Motions into grasps (touching the target by design) and between random states.
+      problem.space()->setConfiguration(a.get(), generated.witness.front());
+      if (trial % 2 == 0 && !goals.empty()) {
+        const auto& g = goals[static_cast<size_t>(rng.uniformInt(0, int(goals.size()) - 1))];
+        problem.space()->setConfiguration(b.get(), g.grasp.q);
+        if (trial % 4 == 0) problem.space()->interpolate(a.get(), b.get(), 0.7, a.get());
+      } else {
+        si->getStateSpace()->allocDefaultStateSampler()->sampleUniform(b.get());
+      }
+      if (!si->isValid(a.get())) continue;
+      std::pair<ompl::base::State*, double> lv{last.get(), 0.0};
+      const bool plain = si->checkMotion(a.get(), b.get());
+      const bool with_last = si->getMotionValidator()->checkMotion(a.get(), b.get(), lv);
+      disagreements += plain != with_last;
+      valid += plain;
+    }
+  }
+  CHECK(disagreements == 0);
+  CHECK(valid > 0);
 }

@@ -117,9 +117,6 @@ MotionCertificate CertifiedMotionValidator::certify(const Configuration& a, cons
     return cert;
   };
   const double f = options_.target_forgiveness;
-  // A state ahead is proved invalid when an object or self margin is negative or the target
-  // is pressed deeper than the forgiveness: no certificate can pass it.
-  const Margins sign_caps{0.0, wrap ? no_target : -f, 0.0};
   double t = 0.0, prev_t = 0.0, prev_c = 0.0;
   // An upper bound on the next state's c, once a step's c was exact (file comment).
   double next_c_bound = std::numeric_limits<double>::infinity();
@@ -161,8 +158,7 @@ MotionCertificate CertifiedMotionValidator::certify(const Configuration& a, cons
         ++cert.checks;
         if (checker.collides(p)) {
           ++cert.checks;
-          const Margins mp = checker.cappedMargins(p, sign_caps);
-          if (mp.objects < 0.0 || (!wrap && mp.target < -f) || mp.self < 0.0) return cert;
+          if (provedInvalid(p, wrap)) return cert;
         }
       }
     }
@@ -187,7 +183,16 @@ void CertifiedMotionValidator::count(bool valid) const {
   }
 }
 
-bool CertifiedMotionValidator::rejectQuickly(const Configuration& a, const Configuration& b) const {
+bool CertifiedMotionValidator::provedInvalid(const Configuration& q, bool wrap) const {
+  // Sign questions only: a cap of 0 (or -f for the target) answers them exactly.
+  const double f = options_.target_forgiveness;
+  const double no_target = -std::numeric_limits<double>::infinity();
+  const Margins m = checker_->cappedMargins(q, Margins{0.0, wrap ? no_target : -f, 0.0});
+  return m.objects < 0.0 || (!wrap && m.target < -f) || m.self < 0.0;
+}
+
+bool CertifiedMotionValidator::rejectQuickly(const Configuration& a, const Configuration& b,
+                                             bool wrap) const {
   // Evenly spaced states at most 2 cm of backbone motion apart (a power of two of them, up
   // to 16): any invalid one proves the motion invalid for the price of a validity check,
   // where certification would step through margins up to the contact. Visited by
@@ -197,7 +202,10 @@ bool CertifiedMotionValidator::rejectQuickly(const Configuration& a, const Confi
   while (samples < 16 && samples * 0.02 < total) samples *= 2;
   for (int stride = samples / 2; stride >= 1; stride /= 2) {
     for (int k = stride; k < samples; k += 2 * stride) {
-      if (!checker_->isValid(interpolate(a, b, static_cast<double>(k) / samples))) return true;
+      const Configuration q = interpolate(a, b, static_cast<double>(k) / samples);
+      // Between checked states certification forgives the target up to f: a sample that
+      // presses it less must not reject what the other overload accepts.
+      if (!checker_->isValid(q) && provedInvalid(q, wrap)) return true;
     }
   }
   return false;
@@ -205,7 +213,7 @@ bool CertifiedMotionValidator::rejectQuickly(const Configuration& a, const Confi
 
 bool CertifiedMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
   const Configuration a = space_->configuration(s1), b = space_->configuration(s2);
-  if (!checker_->isValid(b) || rejectQuickly(a, b)) {
+  if (!checker_->isValid(b) || rejectQuickly(a, b, wrapClearance(a, b) != TargetClearance::None)) {
     count(false);
     return false;
   }

@@ -49,12 +49,21 @@ struct PlanResult {
   /// The object circles of the grasp reached (one, or cir1 and cir2).
   std::vector<ObjectCircle> circles;
   double length = 0.0;  ///< path length in the state space's metric
+  /// Where the planner itself started and ended, before the ends were snapped to the
+  /// scene's start and the stored grasping configuration; `path` is what was verified.
+  Configuration planner_start, planner_end;
+  /// Largest change of any variable that the snap made (rounding of the state space's
+  /// scaled coordinates: at most kMaxEndSnap).
+  double end_snap = 0.0;
   PlanTimings timings;
 };
 
-/// Plans, simplifies and verifies (every segment re-certified by the motion validator,
-/// the last waypoint exactly a stored grasping configuration). Throws InputError for an
-/// unknown planner or parameter.
+/// The largest snap of a path's ends that planGrasp accepts (1/m or m): rounding only.
+constexpr double kMaxEndSnap = 1e-9;
+
+/// Plans, simplifies, snaps the ends to the exact start and stored grasping configuration,
+/// and verifies the path it returns (every segment re-certified by the motion validator).
+/// Throws InputError for an unknown planner or parameter.
 PlanResult planGrasp(GraspProblem& problem, const PlanRequest& request);
 
 /// True when every segment of `path` is certified valid by the problem's motion
