@@ -126,6 +126,9 @@ TEST_CASE("cgrasp check: bad input exits 2 with a one-line message") {
   bad("check --scene " + kScene + " --configs " + nan + " --json", "[0].kappa[2]");
   const std::string key = writeConfigs(
       "cgrasp_check_bad4.json", R"([{"kappa": [0, 3.5, 0], "length": [0.3, 0.3, 0.4], "phi": 1}])");
-  bad("check --scene " + kScene + " --configs " + key + " --json", "[0].phi: unknown key");
+  bad("check --scene " + kScene + " --configs " + key + " --json", "[0].phi: expected a list");
+  const std::string unknown = writeConfigs(
+      "cgrasp_check_bad5.json", R"([{"kappa": [0, 3.5, 0], "length": [0.3, 0.3, 0.4], "rgb": 1}])");
+  bad("check --scene " + kScene + " --configs " + unknown + " --json", "[0].rgb: unknown key");
   bad("check --scene " + kScene + " --configs " + good + " --checker magic --json", "magic");
 }
