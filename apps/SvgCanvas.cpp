@@ -6,6 +6,33 @@
 
 namespace cgrasp::cli {
 
+std::string xmlEscape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
 const char* sectionColour(int section) {
   static const char* const colours[] = {"black", "#d62728", "#2ca02c", "#1f77b4", "#9467bd"};
   return colours[section % 5];
@@ -26,7 +53,7 @@ void SvgCanvas::beginPanel(int index, const Eigen::Vector2d& centre, double half
   body_ << "<rect x=\"" << origin_x_ + 2 << "\" y=\"" << origin_y_ + 2 << "\" width=\""
         << panel_ - 4 << "\" height=\"" << panel_ - 4 << "\" fill=\"white\" stroke=\"#bbbbbb\"/>\n";
   body_ << "<text x=\"" << origin_x_ + 8 << "\" y=\"" << origin_y_ + 18
-        << "\" font-family=\"sans-serif\" font-size=\"13\">" << title << "</text>\n";
+        << "\" font-family=\"sans-serif\" font-size=\"13\">" << xmlEscape(title) << "</text>\n";
 }
 
 Eigen::Vector2d SvgCanvas::toPage(const Eigen::Vector2d& p) const {
@@ -80,8 +107,8 @@ void SvgCanvas::label(const Eigen::Vector2d& at, const std::string& text,
                       const std::string& colour) {
   const Eigen::Vector2d c = toPage(at);
   body_ << "<text x=\"" << c.x() << "\" y=\"" << c.y()
-        << "\" font-family=\"sans-serif\" font-size=\"11\" fill=\"" << colour << "\">" << text
-        << "</text>\n";
+        << "\" font-family=\"sans-serif\" font-size=\"11\" fill=\"" << xmlEscape(colour) << "\">"
+        << xmlEscape(text) << "</text>\n";
 }
 
 std::string SvgCanvas::str() const {

@@ -11,6 +11,9 @@
 namespace cgrasp::cli {
 
 /// The paper's section colours: section 1 black, 2 red, 3 green.
+/// `text` with the five characters XML reserves written as entities.
+std::string xmlEscape(const std::string& text);
+
 const char* sectionColour(int section);
 
 struct SvgStyle {

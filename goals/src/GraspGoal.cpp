@@ -38,7 +38,9 @@ GraspGoal::GraspGoal(const ob::SpaceInformationPtr& si, const std::vector<GraspS
         ++kept;
       }
       // Where the filter rejected some of the spread, uniform samples of the family top
-      // the share up (at most `oversample` draws per missing configuration).
+      // the share up (at most `oversample` draws per missing configuration). Without a
+      // filter nothing was rejected.
+      if (!options.admit) continue;
       std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
       GraspConfiguration g;
       for (size_t draw = 0; kept < share && draw < (share - kept) * options.oversample; ++draw) {

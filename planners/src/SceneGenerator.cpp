@@ -125,10 +125,8 @@ bool generateOne(const Arm& arm, const SceneGeneratorOptions& o, Rng& rng, Gener
     Eigen::Vector2d at;
     if (attempt % 2 == 0) {
       const Configuration q = interpolate(scene.start, goal, uniform(rng, 0.1, 0.9));
-      at = planarPointOnSection(q,
-                                static_cast<int>(rng() % static_cast<unsigned>(arm.sectionCount())),
-                                uniform(rng, 0.0, 1.0) * q.length[arm.sectionCount() - 1])
-               .point;
+      const int section = static_cast<int>(rng() % static_cast<unsigned>(arm.sectionCount()));
+      at = planarPointOnSection(q, section, uniform(rng, 0.0, 1.0) * q.length[section]).point;
     } else {
       at = {uniform(rng, -reach, reach), uniform(rng, 0.0, reach)};
     }

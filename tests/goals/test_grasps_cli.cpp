@@ -1,10 +1,10 @@
 // The `cgrasp grasps` contract of CONVENTIONS.md §5: JSON shape and exit codes.
-#include <sys/wait.h>
-#include <array>
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "support/CliRun.h"
 
 namespace {
 struct Run {
@@ -13,16 +13,14 @@ struct Run {
 };
 
 Run run(const std::string& args) {
-  const std::string cmd = std::string(CGRASP_CLI) + " grasps " + args + " 2>/tmp/cgrasp_grasps_err";
-  Run r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe);
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const cgrasp::test::CliResult r = cgrasp::test::runCli("grasps " + args);
+  return {r.code, r.out};
+}
+
+bool anyFeasible(const nlohmann::json& j) {
+  for (const auto& c : j["cases"])
+    if (c["feasible"]) return true;
+  return false;
 }
 }  // namespace
 
@@ -64,10 +62,24 @@ TEST_CASE("cgrasp grasps: exit codes") {
   CHECK(run("--polygon 0 0 1 1 2 2 --json").code == 2);
   CHECK(run("--polygon 0 0 1 --json").code == 2);
   CHECK(run("--json").code == 2);
+  // A pair 1 m out: section 3 would have to wrap cir2 (or cir1) from beyond the reach of
+  // sections 1 and 2 on it; no case is feasible, so exit 1 with all four cases listed.
   const Run pair = run("--circle 0 1 0.3 --circle 0.1 1 0.2 --json");
-  CHECK((pair.code == 0 || pair.code == 1));
+  CHECK(pair.code == 1);
   CHECK(nlohmann::json::parse(pair.out)["cases"].size() == 4);
-  const Run poly = run("--polygon 0.20 0.55 0.42 0.50 0.36 0.62 0.30 0.70 --wrap 0.5 --json");
-  CHECK((poly.code == 0 || poly.code == 1));
-  CHECK(nlohmann::json::parse(poly.out)["cases"].size() == 10);
+  CHECK_FALSE(anyFeasible(nlohmann::json::parse(pair.out)));
+  // A small quadrilateral out to the right: no section-2 arc of the OctArm's narrow
+  // curvature range (3.27-3.79 1/m) reaches it in any case, so exit 1 with ten cases.
+  const Run small = run("--polygon 0.20 0.55 0.42 0.50 0.36 0.62 0.30 0.70 --wrap 0.5 --json");
+  CHECK(small.code == 1);
+  CHECK(nlohmann::json::parse(small.out)["cases"].size() == 10);
+  CHECK_FALSE(anyFeasible(nlohmann::json::parse(small.out)));
+  // The paper's foam box (op1): case 2 is feasible, so exit 0.
+  const Run box =
+      run("--polygon 0.017 0.53 -0.099 0.641 -0.259 0.63 -0.30 0.445 -0.18 0.333 -0.043 0.41 "
+          "--wrap 0.5 --json");
+  CHECK(box.code == 0);
+  const auto jb = nlohmann::json::parse(box.out);
+  CHECK(jb["cases"].size() == 10);
+  CHECK(jb["cases"][1]["feasible"] == true);
 }

@@ -10,34 +10,16 @@
 
 #include "cgrasp/perception/ConvexHull.h"
 #include "cgrasp/validity/Scene.h"
+#include "support/CliRun.h"
 
 using namespace cgrasp;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
+using Run = cgrasp::test::CliResult;
 
 Run run(const std::string& args) {
-  // Per process: ctest -j runs the test cases of this file side by side.
-  const auto err_path = std::filesystem::temp_directory_path() /
-                        ("cgrasp_perception_stderr_" + std::to_string(getpid()) + ".txt");
-  const std::string cmd = std::string(CGRASP_CLI) + " " + args + " 2>" + err_path.string();
-  Run r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buf[4096];
-  size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_path);
-  std::stringstream text;
-  text << e.rdbuf();
-  r.err = text.str();
-  return r;
+  return cgrasp::test::runCli(args);
 }
 
 std::string temp(const std::string& name) {

@@ -9,38 +9,22 @@
 
 #include "cgrasp/validity/ExactPlanarChecker.h"
 #include "cgrasp/validity/Scene.h"
+#include "support/CliRun.h"
 
 using namespace cgrasp;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
+using Run = cgrasp::test::CliResult;
 
 Run run(const std::string& args) {
-  const auto err_path = std::filesystem::temp_directory_path() / "cgrasp_check_stderr.txt";
-  const std::string cmd = std::string(CGRASP_CLI) + " " + args + " 2>" + err_path.string();
-  Run r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buf[4096];
-  size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_path);
-  std::stringstream text;
-  text << e.rdbuf();
-  r.err = text.str();
-  return r;
+  return cgrasp::test::runCli(args);
 }
 
 std::string writeConfigs(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / name;
-  std::ofstream(path) << text;
-  return path.string();
+  // A file of its own per call: parallel test runs never share one.
+  const auto dot = name.rfind('.');
+  return cgrasp::test::writeTempFile(name.substr(0, dot), name.substr(dot), text);
 }
 
 const std::string kScene = std::string(CGRASP_SOURCE_DIR) + "/data/scenes/example.yaml";

@@ -1,0 +1,1 @@
+cgrasp_add_test(test_apps SOURCES test_svg_cli.cpp LIBS)
