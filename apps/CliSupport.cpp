@@ -127,7 +127,7 @@ std::vector<Configuration> readConfigurations(const std::string& path, const Arm
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse errors, and numbers beyond double
     std::string what = e.what();
     std::replace(what.begin(), what.end(), '\n', ' ');
     throw InputError(path + ": malformed JSON: " + what);
@@ -154,7 +154,7 @@ std::vector<Configuration> readConfigurations(const std::string& path, const Arm
     const std::vector<double> kappa = numberList(e["kappa"], where + ".kappa", n);
     const std::vector<double> length = numberList(e["length"], where + ".length", n);
     const std::vector<double> phi = e.contains("phi") ? numberList(e["phi"], where + ".phi", n)
-                                                       : std::vector<double>(size_t(n), 0.0);
+                                                      : std::vector<double>(size_t(n), 0.0);
     Configuration q(n);
     for (int i = 0; i < n; ++i) {
       q.kappa[i] = kappa[static_cast<size_t>(i)];

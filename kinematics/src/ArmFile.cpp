@@ -39,6 +39,7 @@ sections:            # base first; paper, Sec. VI, converted from cm to m
 
 class ArmParser : private detail::YamlReader {
  public:
+  using YamlReader::guarded;
   explicit ArmParser(std::string source) : YamlReader(std::move(source)) {}
 
   Arm parse(const std::string& text) {
@@ -130,7 +131,8 @@ std::string builtinArmYaml(const std::string& name) {
 }
 
 Arm parseArm(const std::string& yaml_text, const std::string& source) {
-  return ArmParser(source).parse(yaml_text);
+  ArmParser parser(source);
+  return parser.guarded([&] { return parser.parse(yaml_text); });
 }
 
 Arm loadArm(const std::string& name_or_path) {

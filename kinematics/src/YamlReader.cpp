@@ -27,6 +27,11 @@ void YamlReader::fail(const std::string& key, const std::string& problem) const 
 void YamlReader::checkKeys(const YAML::Node& map, const std::string& where,
                            const std::set<std::string>& allowed) const {
   for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) {
+      fail(where.empty() ? "(top level)" : where,
+           "a list or mapping stands where a key should (line " +
+               std::to_string(kv.first.Mark().line + 1) + "; is a 'key:' missing?)");
+    }
     const std::string key = kv.first.as<std::string>();
     if (!allowed.count(key)) fail(joined(where, key), "unknown key");
   }

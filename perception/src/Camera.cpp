@@ -23,6 +23,7 @@ std::string num(double v) {
 
 class CameraParser : private detail::YamlReader {
  public:
+  using YamlReader::guarded;
   explicit CameraParser(std::string source) : YamlReader(std::move(source)) {}
 
   CameraModel parse(const std::string& text) {
@@ -178,7 +179,8 @@ CameraModel loadCamera(const std::string& path) {
 }
 
 CameraModel parseCamera(const std::string& yaml_text, const std::string& source) {
-  return CameraParser(source).parse(yaml_text);
+  CameraParser parser(source);
+  return parser.guarded([&] { return parser.parse(yaml_text); });
 }
 
 }  // namespace cgrasp::perception

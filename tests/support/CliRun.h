@@ -39,10 +39,13 @@ inline std::string writeTempFile(const std::string& stem, const std::string& suf
   return path;
 }
 
-/// Runs `cgrasp ARGS` (ARGS as a shell would split them).
-inline CliResult runCli(const std::string& args) {
+/// Runs `cgrasp ARGS` (ARGS as a shell would split them). With `timeout_seconds` > 0 a
+/// run that takes longer is killed and its code is 124 (coreutils' timeout).
+inline CliResult runCli(const std::string& args, int timeout_seconds = 0) {
   const std::string err_path = uniqueTempFile("cgrasp_stderr", ".txt");
-  const std::string cmd = std::string(CGRASP_CLI) + " " + args + " 2>" + err_path;
+  const std::string limit =
+      timeout_seconds > 0 ? "timeout " + std::to_string(timeout_seconds) + " " : "";
+  const std::string cmd = limit + std::string(CGRASP_CLI) + " " + args + " 2>" + err_path;
   CliResult r;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (pipe == nullptr) throw std::runtime_error("popen failed: " + cmd);

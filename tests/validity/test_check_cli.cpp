@@ -17,8 +17,8 @@ namespace {
 
 using Run = cgrasp::test::CliResult;
 
-Run run(const std::string& args) {
-  return cgrasp::test::runCli(args);
+Run run(const std::string& args, int timeout_seconds = 0) {
+  return cgrasp::test::runCli(args, timeout_seconds);
 }
 
 std::string writeConfigs(const std::string& name, const std::string& text) {
@@ -115,4 +115,51 @@ TEST_CASE("cgrasp check: bad input exits 2 with a one-line message") {
       "cgrasp_check_bad5.json", R"([{"kappa": [0, 3.5, 0], "length": [0.3, 0.3, 0.4], "rgb": 1}])");
   bad("check --scene " + kScene + " --configs " + unknown + " --json", "[0].rgb: unknown key");
   bad("check --scene " + kScene + " --configs " + good + " --checker magic --json", "magic");
+}
+
+TEST_CASE("cgrasp check: absurd but finite values are judged at once, overflow is bad input") {
+  const std::string op3 = std::string(CGRASP_SOURCE_DIR) + "/data/scenes/op3_grasp_avoid.yaml";
+  // A curvature of 1e22 once made the exact checker walk the arc's 1e21 half turns; lengths
+  // of 1e20 made libccd abort. `timeout` turns a hang into exit 124 instead of a stuck CI.
+  const std::string absurd = writeConfigs("cgrasp_check_absurd.json", R"([
+    {"kappa": [9.99e21, 3.5, 0], "length": [0.3, 0.3, 0.4]},
+    {"kappa": [0, 3.5, 0], "length": [1e20, 0.3, 0.4]},
+    {"kappa": [-1e300, 3.5, 1e300], "length": [0.3, 1e-300, 1e300]},
+    {"kappa": [0, 3.5, 999999], "length": [0.3, 0.3, 999]}])");
+  for (const std::string checker : {"exact", "fcl"}) {
+    const Run r = run(
+        "check --scene " + op3 + " --configs " + absurd + " --checker " + checker + " --json", 60);
+    INFO(checker << ": " << r.err);
+    REQUIRE(r.code == 0);
+    const auto results = nlohmann::json::parse(r.out)["results"];
+    REQUIRE(results.size() == 4);
+    for (const auto& res : results) {
+      CHECK(res["valid"] == false);
+      CHECK(res["hits"].back() == "limits");
+    }
+    // Beyond any meaningful geometry: no clearance. Within it (the last), a real one.
+    CHECK(results[0]["clearance"].is_null());
+    CHECK(results[3]["clearance"].is_number());
+  }
+  const std::string overflow = writeConfigs(
+      "cgrasp_check_overflow.json", R"([{"kappa": [1e3083, 3.5, 0], "length": [0.3, 0.3, 0.4]}])");
+  const Run o = run("check --scene " + op3 + " --configs " + overflow + " --json");
+  CHECK(o.code == 2);
+  CHECK(o.err.find(overflow) != std::string::npos);
+  CHECK(o.err.find("overflow") != std::string::npos);
+}
+
+TEST_CASE("a scene whose start lost a key is exit 2 naming it") {
+  std::ifstream in(std::string(CGRASP_SOURCE_DIR) + "/data/scenes/op3_grasp_avoid.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const auto at = yaml.find("start:");
+  const auto end = yaml.find('\n', at);
+  yaml.replace(at, end - at, "start: {kappa: [-1.8, 3.3, -4.0], [0.30, 0.28, 0.35]}");
+  const std::string scene = writeConfigs("cgrasp_lost_key.yaml", yaml);
+  const Run r = run("plan --scene " + scene + " --json");
+  CHECK(r.code == 2);
+  CHECK(r.err.find(scene + ": start") != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
 }

@@ -1,5 +1,8 @@
 #include "cgrasp/validity/CollisionChecker.h"
 
+#include <cmath>
+#include <limits>
+
 namespace cgrasp {
 
 std::vector<std::string> Evaluation::hitNames(const Scene& scene) const {
@@ -24,6 +27,28 @@ CollisionChecker::CollisionChecker(Scene scene)
 
 bool CollisionChecker::withinLimits(const Configuration& q) const {
   return q.sections() == sections_ && scene_.arm.admits(q, 1e-12);
+}
+
+bool CollisionChecker::geometryDefined(const Configuration& q) const {
+  if (q.sections() != sections_) return false;
+  const double reach = kGeometryReach * scene_.arm.maxTotalLength();
+  for (int i = 0; i < q.sections(); ++i) {
+    if (!(std::abs(q.kappa[i]) <= kGeometryCurvature) || !(q.length[i] >= 0.0) ||
+        !(q.length[i] <= reach) || !std::isfinite(q.phi[i])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool CollisionChecker::judgeWithoutGeometry(const Configuration& q, Evaluation* out) const {
+  if (geometryDefined(q)) return false;
+  out->hit_objects.clear();
+  out->limits = true;
+  out->self = false;
+  out->clearance = -std::numeric_limits<double>::infinity();
+  out->valid = false;
+  return true;
 }
 
 bool CollisionChecker::isValid(const Configuration& q) const {

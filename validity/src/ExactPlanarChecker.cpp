@@ -95,73 +95,37 @@ double pointSegmentSquared(const Eigen::Vector2d& q, const Eigen::Vector2d& a,
   return (q - (a + t * d)).squaredNorm();
 }
 
-/// Exact: is the distance from the arc to the segment [a, b] below r (r > 0)? The
-/// distance is the smallest of a finite candidate set of true distances: arc endpoints to
-/// the segment, segment endpoints to the arc, 0 at a crossing, and the arc points whose
-/// tangent is parallel to the segment (common normals) to the segment. Tested cheapest
-/// first, with an early exit; only the common normals need trigonometry (one atan2 and a
-/// sincos), and only when the arc's full circle comes within r of the segment's line and
-/// nothing cheaper decided.
-bool segmentNear(const SectionGeometry& g, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                 double r, bool test_a, bool test_b) {
-  const Eigen::Vector2d d = b - a;
-  const double len2 = d.squaredNorm(), r2 = r * r;
-  if (pointSegmentSquared(g.p0, a, d, len2) < r2 || pointSegmentSquared(g.p1, a, d, len2) < r2)
-    return true;
-  if ((test_a && pointNear(g, a, r)) || (test_b && pointNear(g, b, r))) return true;
-  const double len = std::sqrt(len2);
-  if (!(len > 0.0)) return false;
-  const Eigen::Vector2d u = d / len, m(-u.y(), u.x());
-  // The full circle within r of the line: |m.(centre - a)| - 1/|kappa| < r, times |kappa|.
-  const double h0 = m.dot(g.p0 - a);
-  if (!(std::abs(g.kappa * h0 + m.dot(g.n)) < 1.0 + r * std::abs(g.kappa))) return false;
-  // Crossings: the line a + t u meets the circle kappa |X|^2 - 2 X.N = 0 (X from p0).
-  const Eigen::Vector2d e = a - g.p0;
-  const double qa = g.kappa, qb = 2.0 * (g.kappa * e.dot(u) - u.dot(g.n));
-  const double qc = g.kappa * e.squaredNorm() - 2.0 * e.dot(g.n);
-  const double disc = qb * qb - 4.0 * qa * qc;
-  if (disc >= 0.0) {
-    const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
-    double roots[2];
-    int count = 0;
-    if (q != 0.0) roots[count++] = qc / q;
-    if (qa != 0.0) roots[count++] = q / qa;
-    for (int k = 0; k < count; ++k) {
-      const double t = roots[k];
-      if (t < 0.0 || t > len) continue;
-      const Eigen::Vector2d x = e + t * u;
-      if (projectsOnArc(g, x.dot(g.t), x.dot(g.n))) return true;
-    }
-  }
-  // Common normals: the arc's normal at turn phi is cos(phi) N - sin(phi) T; it is
-  // parallel to m at phi0 + j pi.
-  const double lo = std::min(0.0, g.turn), hi = std::max(0.0, g.turn);
-  if (!(hi > lo)) return false;  // straight: the endpoints decided
-  const double phi0 = std::atan2(-m.dot(g.t), m.dot(g.n));
-  for (double phi = phi0 + kPi * std::ceil((lo - phi0) / kPi); phi <= hi; phi += kPi) {
-    const double w = std::clamp(phi / g.kappa, 0.0, g.length);
-    const double th = g.kappa * w;
-    const double sn = std::sin(th), cs = std::cos(th);
-    const Eigen::Vector2d x = g.p0 + (w * sincOf(th, sn)) * g.t + (w * coscOf(th, sn, cs)) * g.n;
-    if (pointSegmentSquared(x, a, d, len2) < r2) return true;
-  }
-  return false;
-}
-
-/// Exact distance from the arc to the segment [a, b]: the smallest of the candidates of
-/// segmentNear (0 at a crossing), with the same trig-free point tests.
-double segmentDistance(const SectionGeometry& g, const Eigen::Vector2d& a,
-                       const Eigen::Vector2d& b) {
+/// The distance from the arc to the segment [a, b]: the smallest of a finite candidate set
+/// of true distances (arc endpoints to the segment, segment endpoints to the arc, 0 at a
+/// crossing, and the arc points whose tangent is parallel to the segment, the common
+/// normals), tested cheapest first. Only the common normals need trigonometry (one atan2
+/// and a sincos each), and only when the arc's full circle comes near the segment's line.
+///
+/// With a finite `r` the question is boolean: the result is below r exactly when the
+/// distance is, and the search stops at the first candidate below r (the segment's ends are
+/// tested only where `test_a` / `test_b`: a polygon's vertices are tested once, as points).
+/// With r infinite the result is the exact distance.
+double segmentDistance(const SectionGeometry& g, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                       double r = kInf, bool test_a = true, bool test_b = true) {
+  const bool boolean = r < kInf;
   const Eigen::Vector2d d = b - a;
   const double len2 = d.squaredNorm();
-  double best2 =
-      std::min(pointSegmentSquared(g.p0, a, d, len2), pointSegmentSquared(g.p1, a, d, len2));
-  double best = std::min({std::sqrt(best2), pointDistance(g, a), pointDistance(g, b)});
+  double best = std::sqrt(
+      std::min(pointSegmentSquared(g.p0, a, d, len2), pointSegmentSquared(g.p1, a, d, len2)));
+  if (boolean) {
+    if (best < r || (test_a && pointNear(g, a, r)) || (test_b && pointNear(g, b, r))) return 0.0;
+  } else {
+    best = std::min({best, pointDistance(g, a), pointDistance(g, b)});
+  }
   const double len = std::sqrt(len2);
   if (!(len > 0.0) || best == 0.0) return best;
   const Eigen::Vector2d u = d / len, m(-u.y(), u.x());
+  // The full circle within the bound of the line: |m.(centre - a)| - 1/|kappa| < bound,
+  // times |kappa|; beyond it no crossing or common normal can do better.
+  const double bound = boolean ? r : best;
   const double h0 = m.dot(g.p0 - a);
-  if (!(std::abs(g.kappa * h0 + m.dot(g.n)) < 1.0 + best * std::abs(g.kappa))) return best;
+  if (!(std::abs(g.kappa * h0 + m.dot(g.n)) < 1.0 + bound * std::abs(g.kappa))) return best;
+  // Crossings: the line a + t u meets the circle kappa |X|^2 - 2 X.N = 0 (X from p0).
   const Eigen::Vector2d e = a - g.p0;
   const double qa = g.kappa, qb = 2.0 * (g.kappa * e.dot(u) - u.dot(g.n));
   const double qc = g.kappa * e.squaredNorm() - 2.0 * e.dot(g.n);
@@ -179,8 +143,11 @@ double segmentDistance(const SectionGeometry& g, const Eigen::Vector2d& a,
       if (projectsOnArc(g, x.dot(g.t), x.dot(g.n))) return 0.0;
     }
   }
-  const double lo = std::min(0.0, g.turn), hi = std::max(0.0, g.turn);
-  if (!(hi > lo)) return best;
+  // Common normals: the arc's normal at turn phi is cos(phi) N - sin(phi) T; it is
+  // parallel to m at phi0 + j pi. Points 2 pi apart coincide, so one turn of an arc that
+  // winds more often holds every candidate (the loop never runs with the curvature).
+  const double lo = std::min(0.0, g.turn), hi = std::min(std::max(0.0, g.turn), lo + 2.0 * kPi);
+  if (!(hi > lo)) return best;  // straight: the endpoints decided
   const double phi0 = std::atan2(-m.dot(g.t), m.dot(g.n));
   for (double phi = phi0 + kPi * std::ceil((lo - phi0) / kPi); phi <= hi; phi += kPi) {
     const double w = std::clamp(phi / g.kappa, 0.0, g.length);
@@ -188,8 +155,15 @@ double segmentDistance(const SectionGeometry& g, const Eigen::Vector2d& a,
     const double sn = std::sin(th), cs = std::cos(th);
     const Eigen::Vector2d x = g.p0 + (w * sincOf(th, sn)) * g.t + (w * coscOf(th, sn, cs)) * g.n;
     best = std::min(best, std::sqrt(pointSegmentSquared(x, a, d, len2)));
+    if (boolean && best < r) return best;
   }
   return best;
+}
+
+/// True when the distance from the arc to the segment [a, b] is below r (r > 0).
+bool segmentNear(const SectionGeometry& g, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                 double r, bool test_a, bool test_b) {
+  return segmentDistance(g, a, b, r, test_a, test_b) < r;
 }
 
 /// The geometry of one arc, as sectionGeometry computes it for a configuration.
@@ -453,6 +427,7 @@ Margins ExactPlanarChecker::cappedMargins(const Configuration& q, const Margins&
 }
 
 void ExactPlanarChecker::evaluate(const Configuration& q, Evaluation* out) const {
+  if (judgeWithoutGeometry(q, out)) return;
   const int n = q.sections();
   SectionGeometry g[kMaxSections];
   sectionGeometry(q, g);

@@ -245,6 +245,8 @@ bool FclChecker::sectionsTouch(const Query& query, int i, int j) const {
 }
 
 bool FclChecker::collides(const Configuration& q) const {
+  // libccd asserts on coordinates far beyond the scene: never hand it such a query.
+  if (!geometryDefined(q)) return true;
   Query query;
   buildQuery(q, &query);
   const int objects = static_cast<int>(object_solids_.size());
@@ -262,6 +264,7 @@ bool FclChecker::collides(const Configuration& q) const {
 }
 
 Margins FclChecker::margins(const Configuration& q) const {
+  if (!geometryDefined(q)) return Margins{-kInf, -kInf, -kInf};
   Query query;
   buildQuery(q, &query);
   Margins m{kInf, kInf, kInf};
@@ -332,6 +335,7 @@ Margins FclChecker::margins(const Configuration& q) const {
 }
 
 void FclChecker::evaluate(const Configuration& q, Evaluation* out) const {
+  if (judgeWithoutGeometry(q, out)) return;
   Query query;
   buildQuery(q, &query);
   out->hit_objects.clear();

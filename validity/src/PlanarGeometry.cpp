@@ -36,7 +36,9 @@ int quadraticRoots(double a, double b, double c, double* roots) {
 double commonNormalCandidates(const Arc& x, const Arc& other, const Eigen::Vector2d& w,
                               double best) {
   const double theta_total = x.kappa * x.length;
-  const double lo = std::min(0.0, theta_total), hi = std::max(0.0, theta_total);
+  // Points 2 pi apart coincide: one turn holds every candidate of an arc that winds more.
+  const double lo = std::min(0.0, theta_total);
+  const double hi = std::min(std::max(0.0, theta_total), lo + 2.0 * kPi);
   if (!(hi > lo)) return best;  // no turn: the endpoints already cover a straight arc
   // The normal at turn theta is cos(theta) N - sin(theta) T.
   const double theta0 = std::atan2(-w.dot(x.tangent), w.dot(x.normal));

@@ -55,6 +55,7 @@ std::string num(double v) {
 
 class SceneParser : private detail::YamlReader {
  public:
+  using YamlReader::guarded;
   SceneParser(std::string source, std::string base_dir)
       : YamlReader(std::move(source)), base_dir_(std::move(base_dir)) {}
 
@@ -379,7 +380,8 @@ Scene loadScene(const std::string& path) {
 
 Scene parseScene(const std::string& yaml_text, const std::string& source,
                  const std::string& base_dir) {
-  return SceneParser(source, base_dir).parse(yaml_text);
+  SceneParser parser(source, base_dir);
+  return parser.guarded([&] { return parser.parse(yaml_text); });
 }
 
 }  // namespace cgrasp

@@ -82,8 +82,18 @@ class CollisionChecker {
   virtual double targetForgiveness() const { return 0.0; }
   /// A short name for reports ("exact", "fcl").
   virtual std::string name() const = 0;
+  /// True when q's geometry means something in floating point: every length in
+  /// [0, kGeometryReach x the arm's reach] and every |kappa| <= kGeometryCurvature. A
+  /// configuration beyond is judged at once (outside the limits, no clearance: -inf),
+  /// never measured: no geometry routine runs on it.
+  bool geometryDefined(const Configuration& q) const;
+
+  static constexpr double kGeometryReach = 1e3;
+  static constexpr double kGeometryCurvature = 1e6;  ///< 1/m: a 1 micrometre radius
 
  protected:
+  /// Fills `out` for a configuration without defined geometry; false when q has one.
+  bool judgeWithoutGeometry(const Configuration& q, Evaluation* out) const;
   /// Backbone clearance each section needs from object k: its tube radius, or for the
   /// target the tube radius less squeeze. Indexed [object * sections + section].
   double required(int object, int section) const {

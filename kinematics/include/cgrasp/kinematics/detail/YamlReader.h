@@ -27,6 +27,16 @@ class YamlReader {
   YAML::Node required(const YAML::Node& map, const std::string& key,
                       const std::string& where) const;
   std::string scalar(const YAML::Node& node, const std::string& key) const;
+  /// Runs `parse`, turning any yaml-cpp exception that a check above did not foresee into
+  /// a one-line InputError naming the source and the line.
+  template <class Parse>
+  auto guarded(Parse&& parse) const -> decltype(parse()) {
+    try {
+      return parse();
+    } catch (const YAML::Exception& e) {
+      fail("", "line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    }
+  }
   /// A finite number; NaN, infinities and text fail.
   double number(const YAML::Node& node, const std::string& key) const;
 
