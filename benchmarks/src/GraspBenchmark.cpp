@@ -1,5 +1,7 @@
 #include "cgrasp/benchmarks/GraspBenchmark.h"
 
+#include <ompl/config.h>
+
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
@@ -21,6 +23,11 @@ namespace og = ompl::geometric;
 namespace ot = ompl::tools;
 
 namespace {
+std::string omplVersion() {
+  return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+         std::to_string(OMPL_PATCH_VERSION);
+}
+
 // Benchmark whose log names the OMPL version Planner Arena filters on.
 class VersionedBenchmark : public ot::Benchmark {
  public:
@@ -29,8 +36,11 @@ class VersionedBenchmark : public ot::Benchmark {
     std::ostringstream raw;
     if (!ot::Benchmark::saveResultsToStream(raw)) return false;
     std::string text = raw.str();
+    // Debian's OMPL 1.5.2 leaves OMPL_VERSION empty in its config.h; the numeric macros
+    // beside it are set, so the version comes from the headers the code was built with.
     const std::string empty = "OMPL version \n";
-    if (text.rfind(empty, 0) == 0) text.replace(0, empty.size(), "OMPL version 1.5.2\n");
+    if (text.rfind(empty, 0) == 0)
+      text.replace(0, empty.size(), "OMPL version " + omplVersion() + "\n");
     out << text;
     return static_cast<bool>(out);
   }

@@ -66,7 +66,12 @@ TEST_CASE("RAMP reaches the goal directly in free space") {
   p.wall->kappa_low = 10.0;  // no wall
   p.wall->kappa_high = 11.0;
   REQUIRE(p.ss->solve(2.0) == ob::PlannerStatus::EXACT_SOLUTION);
-  CHECK(p.ss->getSolutionPath().getStateCount() >= 2);
+  // The straight seed is valid, so the answer is start -> goal with nothing between.
+  const og::PathGeometric& path = p.ss->getSolutionPath();
+  CHECK(path.getStateCount() == 2);
+  const auto si = p.ss->getSpaceInformation();
+  CHECK(si->distance(path.getState(0), p.ss->getProblemDefinition()->getStartState(0)) == 0.0);
+  CHECK(p.ss->getProblemDefinition()->getGoal()->isSatisfied(path.getState(1)));
 }
 
 TEST_CASE("RAMP detours around a wall that blocks the straight motion") {
@@ -97,7 +102,9 @@ TEST_CASE("RAMP adapts when the obstacle moves between planning cycles") {
   REQUIRE(status == ob::PlannerStatus::EXACT_SOLUTION);
   const auto path = p.ss->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
   CHECK(denselyValid(*path, p.ss->getSpaceInformation()));
-  CHECK(planner->generations() >= generations_first);
+  // Every member of the carried-over population went through the old corridor, which is
+  // now blocked: the planner had to evolve further, not merely return an old member.
+  CHECK(planner->generations() > generations_first);
 }
 
 TEST_CASE("RAMP re-anchors its population at a new start state") {

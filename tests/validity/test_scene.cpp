@@ -67,10 +67,14 @@ TEST_CASE("the example scene and the §6 text load with every key") {
               cw[2].x() * cw[1].y() + cw[2].x() * cw[0].y() - cw[0].x() * cw[2].y() >
           0.0);
   // Box corners follow the right-handed yaw about +y: local x is (cos, -sin).
+  // The long axis's +x end must come out at (cos 0.5, -sin 0.5): the opposite sign of yaw
+  // would put it at (cos 0.5, +sin 0.5), so z tells the two apart.
   const auto corners = SceneObject::makeBox("b", {0, 0}, {2.0, 0.0001}, 0.5).outline();
-  double best = 0.0;
-  for (const auto& c : corners) best = std::max(best, c.x());
-  REQUIRE(best == Approx(std::cos(0.5)).margin(1e-3));
+  Eigen::Vector2d far_end(-1e9, 0.0);
+  for (const auto& c : corners)
+    if (c.x() > far_end.x()) far_end = c;
+  REQUIRE(far_end.x() == Approx(std::cos(0.5)).margin(1e-3));
+  REQUIRE(far_end.y() == Approx(-std::sin(0.5)).margin(1e-3));
 }
 
 TEST_CASE("an arm path is relative to the scene file") {
