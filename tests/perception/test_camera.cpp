@@ -2,6 +2,7 @@
 
 #include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/perception/Camera.h"
+#include "cgrasp/perception/DepthRenderer.h"
 
 using namespace cgrasp;
 using namespace cgrasp::perception;
@@ -111,4 +112,28 @@ TEST_CASE("Bad camera files are InputErrors naming the file and key") {
   CHECK_THAT(errorOf("- 1\n"), Catch::Contains("expected a mapping"));
   CHECK_THROWS_WITH(loadCamera("/nonexistent/cam.yaml"),
                     Catch::Contains("/nonexistent/cam.yaml: cannot open camera file"));
+}
+
+TEST_CASE("Depth of a table and a box under the overhead camera, computed by hand") {
+  // The shipped camera looks straight down from 1.2 m (optical centre over (0, 0.7)), so a
+  // depth along its axis is the height difference: 1.2 m for the table, 1.1 m for the top
+  // of a 10 cm box. The box, 0.2 m wide and centred under the camera, spans
+  // |x| <= 0.1 at depth 1.1, that is |u - 319.5| <= 0.1 / 1.1 * 525 = 47.73 px: column
+  // 367 (47.5 px off) sees the top, column 368 (48.5 px) misses it, and its ray, widening
+  // downwards, stays outside the box all the way to the table.
+  const CameraModel cam = loadCamera(std::string(CGRASP_SOURCE_DIR) +
+                                     "/data/cameras/kinect_overhead.yaml");
+  const SceneObject box = SceneObject::makeBox("box", {0.0, 0.7}, {0.2, 0.2}, 0.0);
+  const DepthImage empty = renderDepth(cam, {}, {});
+  const DepthImage with_box = renderDepth(cam, {Prism{box, 0.1}}, {});
+  for (int u : {0, 100, 319, 639})
+    for (int v : {0, 239, 479}) CHECK(empty.at(u, v) == Approx(1.2).margin(1e-9));
+  CHECK(with_box.at(319, 239) == Approx(1.1).margin(1e-9));
+  CHECK(with_box.at(367, 239) == Approx(1.1).margin(1e-9));
+  CHECK(with_box.at(368, 239) == Approx(1.2).margin(1e-9));
+  CHECK(with_box.at(271, 239) == Approx(1.2).margin(1e-9));  // 48.5 px left of the axis
+  CHECK(with_box.at(272, 239) == Approx(1.1).margin(1e-9));
+  // Rows run along +z: row 239 - 47 sees the top, row 239 - 49 the table.
+  CHECK(with_box.at(319, 192) == Approx(1.1).margin(1e-9));
+  CHECK(with_box.at(319, 190) == Approx(1.2).margin(1e-9));
 }

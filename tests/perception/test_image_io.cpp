@@ -111,3 +111,27 @@ TEST_CASE("PPM colour images round-trip; 16-bit samples scale to 8 bits") {
   CHECK(int{w.at(0, 0)[2]} == 128);
   CHECK_THROWS_WITH(parsePpm("P5\n1 1\n255\n\x01", "g.ppm"), Catch::Contains("g.ppm"));
 }
+
+TEST_CASE("A PFM written out by hand reads as the format defines it") {
+  // PFM: header "Pf", width height, scale (negative: little-endian), then 32-bit floats,
+  // rows from the BOTTOM of the image up. Bottom row (v = 1): 1.5, 2.0; top row (v = 0):
+  // 0.25 and 0 (no reading). 1.5f = 0x3FC00000, 2.0f = 0x40000000, 0.25f = 0x3E800000.
+  const std::string little = std::string("Pf\n2 2\n-1.0\n") +
+                             std::string("\x00\x00\xC0\x3F\x00\x00\x00\x40", 8) +
+                             std::string("\x00\x00\x80\x3E\x00\x00\x00\x00", 8);
+  const DepthImage l = parseDepthImage(little, "hand.pfm", 0.001);
+  REQUIRE(l.width == 2);
+  REQUIRE(l.height == 2);
+  CHECK(l.at(0, 1) == 1.5);
+  CHECK(l.at(1, 1) == 2.0);
+  CHECK(l.at(0, 0) == 0.25);
+  CHECK(l.at(1, 0) == 0.0);
+  // The same image big-endian (positive scale).
+  const std::string big = std::string("Pf\n2 2\n1.0\n") +
+                          std::string("\x3F\xC0\x00\x00\x40\x00\x00\x00", 8) +
+                          std::string("\x3E\x80\x00\x00\x00\x00\x00\x00", 8);
+  const DepthImage b = parseDepthImage(big, "hand.pfm", 0.001);
+  CHECK(b.at(0, 1) == 1.5);
+  CHECK(b.at(1, 1) == 2.0);
+  CHECK(b.at(0, 0) == 0.25);
+}
