@@ -20,6 +20,7 @@
 #include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
 #include "cgrasp/perception/Camera.h"
+#include "cgrasp/perception/ConvexHull.h"
 #include "cgrasp/perception/DepthRenderer.h"
 #include "cgrasp/perception/ObjectDetector.h"
 #include "cgrasp/planners/GraspPlanning.h"
@@ -39,14 +40,6 @@ double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-Eigen::Vector2d centroid(const SceneObject& o) {
-  if (o.kind == SceneObject::Kind::Circle) return o.center;
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  const auto outline = o.outline();
-  for (const auto& p : outline) sum += p;
-  return sum / static_cast<double>(outline.size());
-}
-
 int runDemo(const DemoOptions& o) {
   ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o.seed));
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
@@ -61,8 +54,9 @@ int runDemo(const DemoOptions& o) {
   const perception::DepthImage depth =
       perception::renderDepth(camera, perception::extrude(truth.objects, 0.10), render);
 
-  // 2. Object detection, then the scene the planner sees: detected outlines, the target
-  //    being the detection nearest the demo's target.
+  // 2. Object detection, then the scene the planner sees: detected outlines only. The
+  //    target is chosen from the detections by the rule of `cgrasp run --target largest`:
+  //    the largest footprint (the paper's operation 3 grasps the foam box beside a can).
   const auto t_detect = std::chrono::steady_clock::now();
   const perception::DetectionResult detection = perception::detectObjects(depth, camera, {});
   const double detect_time = seconds(t_detect);
@@ -72,13 +66,15 @@ int runDemo(const DemoOptions& o) {
   scene.squeeze = truth.squeeze;
   scene.source = "demo (detected)";
   scene.objects = perception::toSceneObjects(detection);
-  if (scene.objects.empty()) throw std::runtime_error("demo: nothing detected");
-  const Eigen::Vector2d wanted = centroid(truth.targetObject());
-  double best = 1e300;
+  if (scene.objects.empty()) {
+    std::cerr << "cgrasp: demo: no object detected\n";
+    return kNoSolution;
+  }
+  double largest = -1.0;
   for (const auto& obj : scene.objects) {
-    const double d = (centroid(obj) - wanted).norm();
-    if (d < best) {
-      best = d;
+    const double area = std::abs(perception::signedArea(obj.outline()));
+    if (area > largest) {
+      largest = area;
       scene.target = obj.id;
     }
   }
