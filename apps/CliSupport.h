@@ -10,6 +10,7 @@
 
 #include "cgrasp/kinematics/Arm.h"
 #include "cgrasp/kinematics/Configuration.h"
+#include "cgrasp/kinematics/ConfigurationFile.h"
 
 namespace cgrasp::cli {
 
@@ -36,11 +37,6 @@ Configuration configurationFromOptions(const Arm& arm, const std::vector<double>
                                        const std::vector<double>& phi, bool ignore_limits);
 
 nlohmann::json toJson(const Eigen::Vector2d& p);
-
-/// Configurations from a JSON file: a list of {"kappa": [...], "length": [...]} (and
-/// "phi": [...] for a spatial arm), or the
-/// output of `cgrasp plan --json` (its "path"). Throws InputError naming file and entry.
-std::vector<Configuration> readConfigurations(const std::string& path, const Arm& arm);
 
 /// Adds one subcommand to the app; `*result` receives its exit code when it runs.
 using CommandAdder = void (*)(CLI::App& app, int* result);

@@ -1,0 +1,89 @@
+#include "cgrasp/kinematics/ConfigurationFile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cgrasp/kinematics/InputError.h"
+
+namespace cgrasp {
+
+namespace {
+std::vector<double> numberList(const nlohmann::json& j, const std::string& where, int expected) {
+  if (!j.is_array()) throw InputError(where + ": expected a list of numbers");
+  if (static_cast<int>(j.size()) != expected) {
+    throw InputError(where + ": expected " + std::to_string(expected) +
+                     " values (one per section), got " + std::to_string(j.size()));
+  }
+  std::vector<double> out;
+  for (size_t i = 0; i < j.size(); ++i) {
+    if (!j[i].is_number()) {
+      throw InputError(where + "[" + std::to_string(i) + "]: expected a number, got " +
+                       j[i].dump());
+    }
+    const double v = j[i].get<double>();
+    if (!std::isfinite(v)) {
+      throw InputError(where + "[" + std::to_string(i) + "]: expected a finite number");
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Configuration> parseConfigurations(const std::string& text, const std::string& path,
+                                               const Arm& arm) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {  // parse errors, and numbers beyond double
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    throw InputError(path + ": malformed JSON: " + what);
+  }
+  // `cgrasp plan --json` output carries its path under "path".
+  if (j.is_object() && j.contains("path")) j = nlohmann::json(j["path"]);
+  if (!j.is_array()) {
+    throw InputError(path + ": expected a list of {\"kappa\": [...], \"length\": [...]}");
+  }
+  std::vector<Configuration> out;
+  for (size_t k = 0; k < j.size(); ++k) {
+    const std::string where = path + ": [" + std::to_string(k) + "]";
+    const nlohmann::json& e = j[k];
+    if (!e.is_object())
+      throw InputError(where + ": expected {\"kappa\": [...], \"length\": [...]}");
+    for (const auto& item : e.items()) {
+      if (item.key() != "kappa" && item.key() != "length" && item.key() != "phi") {
+        throw InputError(where + "." + item.key() + ": unknown key");
+      }
+    }
+    if (!e.contains("kappa")) throw InputError(where + ".kappa: missing");
+    if (!e.contains("length")) throw InputError(where + ".length: missing");
+    const int n = arm.sectionCount();
+    const std::vector<double> kappa = numberList(e["kappa"], where + ".kappa", n);
+    const std::vector<double> length = numberList(e["length"], where + ".length", n);
+    const std::vector<double> phi = e.contains("phi") ? numberList(e["phi"], where + ".phi", n)
+                                                      : std::vector<double>(size_t(n), 0.0);
+    Configuration q(n);
+    for (int i = 0; i < n; ++i) {
+      q.kappa[i] = kappa[static_cast<size_t>(i)];
+      q.length[i] = length[static_cast<size_t>(i)];
+      q.phi[i] = phi[static_cast<size_t>(i)];
+    }
+    out.push_back(q);
+  }
+  return out;
+}
+
+std::vector<Configuration> readConfigurations(const std::string& path, const Arm& arm) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open configurations file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseConfigurations(text.str(), path, arm);
+}
+
+}  // namespace cgrasp
