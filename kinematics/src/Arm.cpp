@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/kinematics/PlanarPrimitives.h"
 
 namespace cgrasp {
 
@@ -19,8 +20,7 @@ bool SectionSpec::admits(double kappa_value, double s, double tolerance) const {
     const Eigen::Vector2d& a = coupled_limits[i];
     const Eigen::Vector2d& b = coupled_limits[(i + 1) % n];
     const Eigen::Vector2d edge = b - a;
-    const double cross = edge.x() * (s - a.y()) - edge.y() * (kappa_value - a.x());
-    if (cross < -tolerance * edge.norm()) return false;
+    if (cross(edge, Eigen::Vector2d(kappa_value, s) - a) < -tolerance * edge.norm()) return false;
   }
   return true;
 }
@@ -38,16 +38,6 @@ void requireFiniteRange(const Range& r, const std::string& where) {
   }
 }
 
-double signedArea(const std::vector<Eigen::Vector2d>& polygon) {
-  double area = 0.0;
-  for (size_t i = 0; i < polygon.size(); ++i) {
-    const Eigen::Vector2d& a = polygon[i];
-    const Eigen::Vector2d& b = polygon[(i + 1) % polygon.size()];
-    area += a.x() * b.y() - a.y() * b.x();
-  }
-  return 0.5 * area;
-}
-
 void validateCoupledLimits(std::vector<Eigen::Vector2d>& polygon, const std::string& where) {
   if (polygon.empty()) return;
   if (polygon.size() < 3) throw InputError(where + ": needs at least 3 (kappa, length) vertices");
@@ -61,8 +51,7 @@ void validateCoupledLimits(std::vector<Eigen::Vector2d>& polygon, const std::str
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d e1 = polygon[(i + 1) % n] - polygon[i];
     const Eigen::Vector2d e2 = polygon[(i + 2) % n] - polygon[(i + 1) % n];
-    if (e1.x() * e2.y() - e1.y() * e2.x() < 0.0)
-      throw InputError(where + ": polygon is not convex");
+    if (cross(e1, e2) < 0.0) throw InputError(where + ": polygon is not convex");
   }
 }
 

@@ -7,10 +7,6 @@
 namespace cgrasp::perception {
 
 namespace {
-double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
 double pointOutlineDistance(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < poly.size(); ++i) {
@@ -79,16 +75,6 @@ std::vector<Eigen::Vector2d> simplifyConvexPolygon(const std::vector<Eigen::Vect
   out.reserve(kept.size());
   for (size_t i : kept) out.push_back(polygon[i]);
   return out;
-}
-
-double signedArea(const std::vector<Eigen::Vector2d>& p) {
-  double area = 0.0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector2d& a = p[i];
-    const Eigen::Vector2d& b = p[(i + 1) % p.size()];
-    area += a.x() * b.y() - b.x() * a.y();
-  }
-  return 0.5 * area;
 }
 
 double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,

@@ -5,16 +5,13 @@
 #include <sstream>
 
 #include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/kinematics/PlanarPrimitives.h"
 
 namespace cgrasp::perception {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
 
 /// Even-odd test, so non-convex outlines render correctly too.
 bool insidePolygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {

@@ -2,13 +2,11 @@
 
 #include <cmath>
 
+#include "cgrasp/kinematics/PlanarPrimitives.h"
+
 namespace cgrasp {
 
 namespace {
-
-double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-}
 
 bool convex(const std::vector<Eigen::Vector2d>& p, const std::vector<int>& idx) {
   const size_t n = idx.size();

@@ -7,10 +7,21 @@
 
 namespace cgrasp {
 
+struct ExactPlanarChecker::Object {
+  bool circle = false;
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+  std::vector<Eigen::Vector2d> vertices;  // counter-clockwise
+  std::vector<Box2> edge_boxes;
+  Box2 box;
+};
+
+namespace {
+
 /// One section's arc with everything the boolean tests reuse: its end, the cosine of its
 /// turn theta = kappa s and s sinc(theta), from one sincos. Every test below is exact and
 /// continuous through kappa = 0 (no division by kappa, no branch on it).
-struct ExactPlanarChecker::SectionGeometry {
+struct SectionGeometry {
   Eigen::Vector2d p0, t, n, p1;
   double kappa = 0.0, length = 0.0;
   double turn = 0.0;      // theta = kappa s
@@ -19,24 +30,8 @@ struct ExactPlanarChecker::SectionGeometry {
   Box2 box;               // tight box of the backbone arc
 };
 
-namespace {
-
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// sin(x)/x and (1 - cos x)/x from known sin x and cos x, exact near 0: PlanarGeometry's
-// sincFrom and coscFrom, inlined here for the per-state hot path.
-inline double sincOf(double x, double sin_x) {
-  if (std::abs(x) < 1e-3) {
-    const double x2 = x * x;
-    return 1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0));
-  }
-  return sin_x / x;
-}
-inline double coscOf(double x, double sin_x, double cos_x) {
-  if (std::abs(x) < 1.0) return sin_x * sincOf(x, sin_x) / (1.0 + cos_x);
-  return (1.0 - cos_x) / x;
-}
 
 bool insidePolygon(const std::vector<Eigen::Vector2d>& v, const Eigen::Vector2d& p) {
   bool inside = false;
@@ -48,8 +43,6 @@ bool insidePolygon(const std::vector<Eigen::Vector2d>& v, const Eigen::Vector2d&
   }
   return inside;
 }
-
-using SectionGeometry = ExactPlanarChecker::SectionGeometry;
 
 /// True when q, in the arc's start frame (a along T, b along N), projects onto the arc: the
 /// turn atan2(kappa a, 1 - kappa b) to the point of the full circle nearest to q lies in
@@ -153,7 +146,8 @@ double segmentDistance(const SectionGeometry& g, const Eigen::Vector2d& a, const
     const double w = std::clamp(phi / g.kappa, 0.0, g.length);
     const double th = g.kappa * w;
     const double sn = std::sin(th), cs = std::cos(th);
-    const Eigen::Vector2d x = g.p0 + (w * sincOf(th, sn)) * g.t + (w * coscOf(th, sn, cs)) * g.n;
+    const Eigen::Vector2d x =
+        g.p0 + (w * sincFrom(th, sn)) * g.t + (w * coscFrom(th, sn, cs)) * g.n;
     best = std::min(best, std::sqrt(pointSegmentSquared(x, a, d, len2)));
     if (boolean && best < r) return best;
   }
@@ -176,7 +170,7 @@ void fillGeometry(const Eigen::Vector2d& p, const Eigen::Vector2d& t, const Eige
                   double kappa, double s, double sn, double cs, SectionGeometry* out) {
   SectionGeometry& g = *out;
   const double theta = kappa * s;
-  const double sc = sincOf(theta, sn);
+  const double sc = sincFrom(theta, sn);
   g.p0 = p;
   g.t = t;
   g.n = n;
@@ -185,7 +179,7 @@ void fillGeometry(const Eigen::Vector2d& p, const Eigen::Vector2d& t, const Eige
   g.turn = theta;
   g.cos_turn = cs;
   g.sinc_len = s * sc;
-  g.p1 = p + g.sinc_len * t + (s * coscOf(theta, sn, cs)) * n;
+  g.p1 = p + g.sinc_len * t + (s * coscFrom(theta, sn, cs)) * n;
   Box2& box = g.box;
   box = Box2();
   box.extend(g.p0);
@@ -290,7 +284,6 @@ ExactPlanarChecker::ExactPlanarChecker(Scene scene) : CollisionChecker(std::move
       for (size_t i = 0; i < o.vertices.size(); ++i) {
         const Eigen::Vector2d& a = o.vertices[i];
         const Eigen::Vector2d& b = o.vertices[(i + 1) % o.vertices.size()];
-        o.edges.push_back(Arc::segment(a, b));
         Box2 eb;
         eb.extend(a);
         eb.extend(b);
@@ -308,41 +301,22 @@ ExactPlanarChecker::ExactPlanarChecker(Scene scene) : CollisionChecker(std::move
   }
 }
 
+ExactPlanarChecker::~ExactPlanarChecker() = default;
+
 void ExactPlanarChecker::sectionArcs(const Configuration& q, Arc* arcs, Box2* boxes) {
-  Eigen::Vector2d p = Eigen::Vector2d::Zero();
-  Eigen::Vector2d t(0.0, 1.0), n(-1.0, 0.0);
+  SectionGeometry g[kMaxSections];
+  sectionGeometry(q, g);
   for (int i = 0; i < q.sections(); ++i) {
-    const double kappa = q.kappa[i], s = q.length[i];
-    Arc& arc = arcs[i];
-    arc.start = p;
-    arc.tangent = t;
-    arc.normal = n;
-    arc.kappa = kappa;
-    arc.length = s;
-    const double theta = kappa * s;
-    const double sn = std::sin(theta), cs = std::cos(theta);
-    const Eigen::Vector2d end = p + (s * sincOf(theta, sn)) * t + (s * coscOf(theta, sn, cs)) * n;
-    Box2& box = boxes[i];
-    box = Box2();
-    if (std::abs(theta) <= kPi) {
-      box.extend(p);
-      box.extend(end);
-      box = box.inflated(s * std::abs(theta) / 8.0);
-    } else {
-      const Eigen::Vector2d centre = p + n / kappa;
-      const double r = 1.0 / std::abs(kappa);
-      box.extend(centre.array() - r);
-      box.extend(centre.array() + r);
-    }
-    p = end;
-    const Eigen::Vector2d t2 = cs * t + sn * n;
-    n = cs * n - sn * t;
-    t = t2;
+    arcs[i] = toArc(g[i]);
+    boxes[i] = g[i].box;
   }
 }
 
-double ExactPlanarChecker::objectDistance(const SectionGeometry& g, const Object& o,
-                                          double cutoff) {
+namespace {
+/// Exact distance from a section to an object when below `cutoff`; otherwise some value
+/// >= cutoff. (A template so that it needs no name for the checker's private Object.)
+template <class Object>
+double sectionObjectDistance(const SectionGeometry& g, const Object& o, double cutoff) {
   if (o.circle) return std::max(0.0, pointDistance(g, o.center) - o.radius);
   // An arc that crosses no edge lies wholly inside or outside: its start decides.
   if (insidePolygon(o.vertices, g.p0)) return 0.0;
@@ -355,8 +329,10 @@ double ExactPlanarChecker::objectDistance(const SectionGeometry& g, const Object
   return best;
 }
 
+}  // namespace
+
 double ExactPlanarChecker::objectDistance(const Arc& arc, int k) const {
-  return objectDistance(arcGeometry(arc), objects_[static_cast<size_t>(k)], kInf);
+  return sectionObjectDistance(arcGeometry(arc), objects_[static_cast<size_t>(k)], kInf);
 }
 
 bool ExactPlanarChecker::collides(const Configuration& q) const {
@@ -412,7 +388,7 @@ Margins ExactPlanarChecker::cappedMargins(const Configuration& q, const Margins&
       // At or beyond the cutoff the value is only known to be that far: keep `best` then,
       // rather than rounding cutoff - need back below it.
       const double cutoff = best + need;
-      const double d = objectDistance(g[i], o, cutoff);
+      const double d = sectionObjectDistance(g[i], o, cutoff);
       if (d < cutoff) best = std::min(best, d - need);
     }
   }
@@ -439,7 +415,8 @@ void ExactPlanarChecker::evaluate(const Configuration& q, Evaluation* out) const
     double object_margin = kInf;
     for (int i = 0; i < n; ++i) {
       const double need = required(static_cast<int>(k), i);
-      object_margin = std::min(object_margin, objectDistance(g[i], objects_[k], kInf) - need);
+      object_margin =
+          std::min(object_margin, sectionObjectDistance(g[i], objects_[k], kInf) - need);
     }
     if (object_margin < -kContactTolerance) out->hit_objects.push_back(static_cast<int>(k));
     margin = std::min(margin, object_margin);

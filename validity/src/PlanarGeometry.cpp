@@ -15,10 +15,6 @@ double atanc(double z) {
   return std::atan(z) / z;
 }
 
-Eigen::Vector2d perp(const Eigen::Vector2d& v) {
-  return {-v.y(), v.x()};
-}
-
 /// Roots of a t^2 + b t + c, the discriminant clamped at 0 so that a tangency (or a near
 /// miss) still yields its closest point; a root at infinity (a = 0) is dropped.
 int quadraticRoots(double a, double b, double c, double* roots) {
@@ -50,20 +46,6 @@ double commonNormalCandidates(const Arc& x, const Arc& other, const Eigen::Vecto
 }
 
 }  // namespace
-
-double sincFrom(double x, double sin_x) {
-  if (std::abs(x) < 1e-3) {
-    const double x2 = x * x;
-    return 1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0));
-  }
-  return sin_x / x;
-}
-
-double coscFrom(double x, double sin_x, double cos_x) {
-  // sin^2 x / (x (1 + cos x)) has no cancellation for small x; (1 - cos x)/x none for large.
-  if (std::abs(x) < 1.0) return sin_x * sincFrom(x, sin_x) / (1.0 + cos_x);
-  return (1.0 - cos_x) / x;
-}
 
 Arc Arc::fromHeading(const Eigen::Vector2d& start, double psi, double kappa, double length) {
   Arc arc;

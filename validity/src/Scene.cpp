@@ -10,25 +10,12 @@
 
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/kinematics/PlanarPrimitives.h"
 #include "cgrasp/kinematics/detail/YamlReader.h"
 
 namespace cgrasp {
 
 namespace {
-
-double signedArea(const std::vector<Eigen::Vector2d>& p) {
-  double area = 0.0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector2d& a = p[i];
-    const Eigen::Vector2d& b = p[(i + 1) % p.size()];
-    area += a.x() * b.y() - b.x() * a.y();
-  }
-  return 0.5 * area;
-}
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
 
 /// True when closed segments [a, b] and [c, d] share a point.
 bool segmentsTouch(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,

@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "cgrasp/kinematics/PlanarPrimitives.h"
+
 namespace cgrasp::perception {
 
 /// Convex hull, counter-clockwise in (x, z) (positive signed area, as SceneObject::outline),
@@ -22,8 +24,9 @@ std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
 std::vector<Eigen::Vector2d> simplifyConvexPolygon(const std::vector<Eigen::Vector2d>& polygon,
                                                    double tolerance, int min_vertices = 3);
 
-/// Signed area (positive counter-clockwise) of a polygon in (x, z).
-double signedArea(const std::vector<Eigen::Vector2d>& polygon);
+/// Signed area (positive counter-clockwise) of a polygon in (x, z): the one in
+/// kinematics/PlanarPrimitives.h.
+using cgrasp::signedArea;
 
 /// Distance from p to the closed segment [a, b].
 double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,

@@ -18,6 +18,7 @@ class ExactPlanarChecker : public CollisionChecker {
  public:
   /// Throws InputError when the scene is invalid or the arm is spatial.
   explicit ExactPlanarChecker(Scene scene);
+  ~ExactPlanarChecker() override;
 
   bool collides(const Configuration& q) const override;
   Margins margins(const Configuration& q) const override;
@@ -29,27 +30,13 @@ class ExactPlanarChecker : public CollisionChecker {
 
   /// Exact distance from a section arc to object k's solid outline (0 when they overlap).
   double objectDistance(const Arc& arc, int k) const;
-  /// A section's arc with its end, turn and tight box, for the exact tests (defined and used
-  /// only inside the implementation).
-  struct SectionGeometry;
-
-  /// The backbone arcs of q, base first; `arcs` holds q.sections() entries.
+  /// The backbone arcs of q, base first, with a box around each (tight: endpoints and the
+  /// circle's axis-extreme points on the arc); both arrays hold q.sections() entries.
   static void sectionArcs(const Configuration& q, Arc* arcs, Box2* boxes);
 
  private:
-  struct Object {
-    bool circle = false;
-    Eigen::Vector2d center = Eigen::Vector2d::Zero();
-    double radius = 0.0;
-    std::vector<Eigen::Vector2d> vertices;  // counter-clockwise
-    std::vector<Arc> edges;
-    std::vector<Box2> edge_boxes;
-    Box2 box;
-  };
-  /// Exact distance from a section to object o when below `cutoff`; otherwise some value
-  /// >= cutoff.
-  static double objectDistance(const SectionGeometry& g, const Object& o, double cutoff);
-
+  /// An object's outline prepared for the exact tests (defined in the implementation).
+  struct Object;
   std::vector<Object> objects_;
   std::vector<int> order_;  ///< object indices, circles first (cheapest tests)
   int target_ = -1;         ///< index of the target object, or -1

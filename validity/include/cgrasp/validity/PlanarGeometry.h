@@ -20,6 +20,9 @@
 #include <cmath>
 #include <limits>
 
+#include "cgrasp/kinematics/PlanarPrimitives.h"
+#include "cgrasp/kinematics/Sinc.h"
+
 namespace cgrasp {
 
 /// Axis-aligned box in the table plane: min/max of x (index 0) and z (index 1).
@@ -73,10 +76,6 @@ struct Arc {
   /// A box containing the whole arc (exact for turns up to pi, else the circle's box).
   Box2 bounds() const;
 };
-
-/// sin(x)/x and (1 - cos x)/x from a known sin x and cos x, exact near 0.
-double sincFrom(double x, double sin_x);
-double coscFrom(double x, double sin_x, double cos_x);
 
 /// Arc length of the point of `arc` closest to q.
 double closestParameter(const Arc& arc, const Eigen::Vector2d& q);

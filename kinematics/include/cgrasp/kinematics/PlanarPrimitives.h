@@ -1,0 +1,35 @@
+/// \file PlanarPrimitives.h
+/// The few 2-D primitives of the table plane (x, z) that every module uses: cross
+/// products, the perpendicular, and the signed area of a polygon. One home, so that an
+/// orientation convention is written once.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace cgrasp {
+
+/// z-component of the 3-D cross product: a.x b.y - a.y b.x (> 0 when b is to the left of a).
+inline double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+/// cross(a - o, b - o): > 0 when o, a, b turn counter-clockwise.
+inline double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return cross(a - o, b - o);
+}
+
+/// v turned a quarter counter-clockwise: (-v.y, v.x).
+inline Eigen::Vector2d perp(const Eigen::Vector2d& v) {
+  return {-v.y(), v.x()};
+}
+
+/// Signed area of a polygon (shoelace): positive when its vertices run counter-clockwise.
+inline double signedArea(const std::vector<Eigen::Vector2d>& polygon) {
+  double area = 0.0;
+  for (size_t i = 0; i < polygon.size(); ++i)
+    area += cross(polygon[i], polygon[(i + 1) % polygon.size()]);
+  return 0.5 * area;
+}
+
+}  // namespace cgrasp
