@@ -1,7 +1,7 @@
 # The benchmark harness (a library the CLI's `bench` uses) and the Google Benchmark
 # programs: every bench_*.cpp is one program; results go to docs/BENCHMARKS.md.
 cgrasp_add_module(benchmarks
-  SOURCES src/GraspBenchmark.cpp
+  SOURCES src/GraspBenchmark.cpp src/ReferenceCertification.cpp
   PUBLIC_DEPS cgrasp::planners ompl::ompl)
 
 if(CGRASP_BUILD_BENCHMARKS)

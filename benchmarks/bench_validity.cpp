@@ -10,6 +10,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <random>
 
+#include "cgrasp/benchmarks/ReferenceCertification.h"
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/MotionBounds.h"
 #include "cgrasp/validity/CertifiedMotionValidator.h"
@@ -126,42 +127,6 @@ MotionSet motionSet(const CollisionCheckerPtr& checker, double fraction) {
     m.motions.emplace_back(qs[k], m.space->configuration(c.get()));
   }
   return m;
-}
-
-/// The certification before capped margins and the look-ahead (commit 5a3e1a4): full
-/// margins at every step, the step from the remaining motion's bound. Same verdicts
-/// (tests/validity/test_motion.cpp); kept to measure both in one run.
-MotionCertificate referenceCertify(const CollisionChecker& checker, const Configuration& a,
-                                   const Configuration& b) {
-  const CertifiedMotionOptions o;
-  MotionCertificate cert;
-  cert.checks = 1;
-  if (!checker.isValid(b) || !checker.withinLimits(a)) return cert;
-  if (!(displacementBound(a, b) > 0.0)) {
-    cert.valid = true;
-    cert.last_valid = 1.0;
-    return cert;
-  }
-  const double f = o.target_forgiveness;
-  for (double t = 0.0; cert.checks < o.max_checks;) {
-    const Configuration q = interpolate(a, b, t);
-    const Margins m = checker.margins(q);
-    ++cert.checks;
-    if (m.objects >= -kContactTolerance && m.target >= -kContactTolerance &&
-        m.self >= -kContactTolerance) {
-      cert.last_valid = t;
-    }
-    const double c = std::min({m.objects, m.target + f, 0.5 * m.self});
-    if (!(c >= o.min_margin)) return cert;
-    const double rest = displacementBound(q, b);
-    if (!(rest > 0.0) || c >= rest) break;
-    t += (1.0 - t) * c / rest;
-    if (t >= 1.0) break;
-  }
-  if (cert.checks >= o.max_checks) return cert;
-  cert.valid = true;
-  cert.last_valid = 1.0;
-  return cert;
 }
 
 /// Certifies the motions of `m` round robin; range(2) = 1 runs referenceCertify instead.

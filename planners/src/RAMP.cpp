@@ -26,6 +26,8 @@ RAMP::RAMP(const ob::SpaceInformationPtr& si) : ob::Planner(si, "RAMP") {
   declareParam<double>("penalty", this, &RAMP::setPenalty, &RAMP::getPenalty, "1.:100.:100000.");
   declareParam<unsigned int>("improvement_generations", this, &RAMP::setImprovementGenerations,
                              &RAMP::getImprovementGenerations, "0:10:10000");
+  declareParam<unsigned int>("stagnation_generations", this, &RAMP::setStagnationGenerations,
+                             &RAMP::getStagnationGenerations, "1:50:100000");
   addPlannerProgressProperty("generations INTEGER",
                              [this] { return std::to_string(generations_); });
   addPlannerProgressProperty("best cost REAL", [this] {
@@ -202,6 +204,129 @@ void RAMP::offer(Trajectory child) {
   population_[victim] = std::move(child);
 }
 
+size_t RAMP::randomInterior(const Trajectory& t) {
+  return 1 + static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(t.knots.size()) - 3));
+}
+
+void RAMP::insertKnotAfter(Trajectory& t, size_t after) {
+  ob::State* mid = si_->allocState();
+  si_->getStateSpace()->interpolate(t.knots[after], t.knots[after + 1], 0.5, mid);
+  // Half the insertions explore: a knot anywhere within the whole space's extent, as the
+  // original's random knots are; the other half refine near the segment.
+  const double d = rng_.uniform01() < 0.5 ? si_->getMaximumExtent()
+                                          : 0.5 * si_->distance(t.knots[after], t.knots[after + 1]);
+  ob::State* knot = sampleKnotNear(mid, std::max(d, 1e-3 * si_->getMaximumExtent()));
+  si_->freeState(mid);
+  t.knots.insert(t.knots.begin() + static_cast<long>(after) + 1, knot);
+}
+
+bool RAMP::insertKnot(Trajectory& t) {
+  if (t.knots.size() - 2 >= max_knots_) return false;
+  insertKnotAfter(t, static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(t.knots.size()) - 2)));
+  return true;
+}
+
+bool RAMP::deleteKnot(Trajectory& t) {
+  if (t.knots.size() <= 2) return false;
+  const size_t k = randomInterior(t);
+  si_->freeState(t.knots[k]);
+  t.knots.erase(t.knots.begin() + static_cast<long>(k));
+  return true;
+}
+
+void RAMP::changeKnot(Trajectory& t) {
+  if (t.knots.size() <= 2) {
+    insertKnotAfter(t, 0);
+    return;
+  }
+  const size_t k = randomInterior(t);
+  const double d =
+      std::max(si_->distance(t.knots[k - 1], t.knots[k]), 1e-3 * si_->getMaximumExtent());
+  ob::State* knot = sampleKnotNear(t.knots[k], 0.5 * d);
+  si_->freeState(t.knots[k]);
+  t.knots[k] = knot;
+}
+
+void RAMP::swapKnots(Trajectory& t) {
+  if (t.knots.size() - 2 < 2) {
+    insertKnotAfter(t, 0);
+    return;
+  }
+  const size_t a = randomInterior(t);
+  std::swap(t.knots[a], t.knots[randomInterior(t)]);
+}
+
+bool RAMP::crossover(const Trajectory& parent, Trajectory& child) {
+  const Trajectory& other = population_[static_cast<size_t>(
+      rng_.uniformInt(0, static_cast<int>(population_.size()) - 1))];
+  // One-point crossover: child = parent's head + other's tail, and the mirror child.
+  const size_t cut_a =
+      1 + static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(parent.knots.size()) - 2));
+  const size_t cut_b =
+      1 + static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(other.knots.size()) - 2));
+  Trajectory second;
+  for (size_t i = 0; i < cut_b; ++i) second.knots.push_back(si_->cloneState(other.knots[i]));
+  for (size_t i = cut_a; i < parent.knots.size(); ++i)
+    second.knots.push_back(si_->cloneState(parent.knots[i]));
+  freeTrajectory(child);
+  for (size_t i = 0; i < cut_a; ++i) child.knots.push_back(si_->cloneState(parent.knots[i]));
+  for (size_t i = cut_b; i < other.knots.size(); ++i)
+    child.knots.push_back(si_->cloneState(other.knots[i]));
+  if (second.knots.size() - 2 <= max_knots_)
+    offer(std::move(second));
+  else
+    freeTrajectory(second);
+  return child.knots.size() - 2 <= max_knots_;
+}
+
+void RAMP::repairCollision(Trajectory& child) {
+  std::vector<size_t> infeasible;
+  for (size_t i = 0; i < population_.size(); ++i) {
+    if (!population_[i].feasible && population_[i].last_valid != nullptr) infeasible.push_back(i);
+  }
+  if (infeasible.empty() || child.knots.size() - 2 >= max_knots_) {
+    insertKnotAfter(
+        child, static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(child.knots.size()) - 2)));
+    return;
+  }
+  freeTrajectory(child);
+  const Trajectory& sick = population_[infeasible[static_cast<size_t>(
+      rng_.uniformInt(0, static_cast<int>(infeasible.size()) - 1))]];
+  child = copyTrajectory(sick);
+  const size_t seg = sick.last_valid_segment;
+  // A detour knot around the collision: valid states drawn at growing radii around the
+  // first invalid configuration on the segment, the smallest radius that has one.
+  ob::State* hit = si_->allocState();
+  const double d = si_->distance(child.knots[seg], child.knots[seg + 1]);
+  const double past =
+      std::min(1.0, sick.collision_fraction + 1e-3 * si_->getMaximumExtent() / std::max(d, 1e-12));
+  si_->getStateSpace()->interpolate(child.knots[seg], child.knots[seg + 1], past, hit);
+  // Prefer a bridge (valid motions to and from the knot); else keep the first valid knot.
+  ob::State* knot = si_->allocState();
+  ob::State* fallback = nullptr;
+  bool bridged = false;
+  for (double radius = 2e-2 * si_->getMaximumExtent();
+       !bridged && radius <= si_->getMaximumExtent(); radius *= 2.0) {
+    for (int attempt = 0; attempt < 4 && !bridged; ++attempt) {
+      sampler_->sampleUniformNear(knot, hit, radius);
+      si_->enforceBounds(knot);
+      if (!si_->isValid(knot)) continue;
+      if (fallback == nullptr) fallback = si_->cloneState(knot);
+      bridged =
+          si_->checkMotion(child.knots[seg], knot) && si_->checkMotion(knot, child.knots[seg + 1]);
+    }
+  }
+  if (!bridged && fallback != nullptr) si_->copyState(knot, fallback);
+  if (fallback != nullptr) si_->freeState(fallback);
+  si_->freeState(hit);
+  child.knots.insert(child.knots.begin() + static_cast<long>(seg) + 1, knot);
+}
+
+void RAMP::retarget(Trajectory& t) {
+  si_->freeState(t.knots.back());
+  t.knots.back() = newGoalState();
+}
+
 void RAMP::generation() {
   ++generations_;
   enum Operator { kInsert, kDelete, kChange, kSwap, kCrossover, kRepair, kWrap, kRetarget, kCount };
@@ -209,139 +334,37 @@ void RAMP::generation() {
   const Trajectory& parent = population_[static_cast<size_t>(
       rng_.uniformInt(0, static_cast<int>(population_.size()) - 1))];
   Trajectory child = copyTrajectory(parent);
-  auto interior = [&child] { return child.knots.size() - 2; };
-  auto randomInterior = [&] {
-    return 1 + static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(interior()) - 1));
-  };
-  auto insertNear = [&](size_t after) {
-    ob::State* mid = si_->allocState();
-    si_->getStateSpace()->interpolate(child.knots[after], child.knots[after + 1], 0.5, mid);
-    // Half the insertions explore: a knot anywhere within the whole space's extent, as
-    // the original's random knots are; the other half refine near the segment.
-    const double d = rng_.uniform01() < 0.5
-                         ? si_->getMaximumExtent()
-                         : 0.5 * si_->distance(child.knots[after], child.knots[after + 1]);
-    ob::State* knot = sampleKnotNear(mid, std::max(d, 1e-3 * si_->getMaximumExtent()));
-    si_->freeState(mid);
-    child.knots.insert(child.knots.begin() + static_cast<long>(after) + 1, knot);
-  };
-
+  // An operator that cannot apply (nothing to delete, no room to insert or wrap) gives
+  // way to the next one, as the original's operators do.
   switch (op) {
     case kDelete:
-      if (interior() > 0) {
-        const size_t k = randomInterior();
-        si_->freeState(child.knots[k]);
-        child.knots.erase(child.knots.begin() + static_cast<long>(k));
-        break;
-      }
-      [[fallthrough]];
+      if (!deleteKnot(child) && !insertKnot(child)) changeKnot(child);
+      break;
     case kInsert:
-      if (interior() < max_knots_) {
-        insertNear(
-            static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(child.knots.size()) - 2)));
-        break;
-      }
-      [[fallthrough]];
+      if (!insertKnot(child)) changeKnot(child);
+      break;
     case kChange:
-      if (interior() > 0) {
-        const size_t k = randomInterior();
-        const double d = std::max(si_->distance(child.knots[k - 1], child.knots[k]),
-                                  1e-3 * si_->getMaximumExtent());
-        ob::State* knot = sampleKnotNear(child.knots[k], 0.5 * d);
-        si_->freeState(child.knots[k]);
-        child.knots[k] = knot;
-      } else {
-        insertNear(0);
-      }
+      changeKnot(child);
       break;
     case kSwap:
-      if (interior() >= 2) {
-        std::swap(child.knots[randomInterior()], child.knots[randomInterior()]);
-      } else {
-        insertNear(0);
-      }
+      swapKnots(child);
       break;
-    case kCrossover: {
-      const Trajectory& other = population_[static_cast<size_t>(
-          rng_.uniformInt(0, static_cast<int>(population_.size()) - 1))];
-      // One-point crossover: child = parent's head + other's tail, and the mirror child.
-      const size_t cut_a =
-          1 + static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(parent.knots.size()) - 2));
-      const size_t cut_b =
-          1 + static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(other.knots.size()) - 2));
-      Trajectory second;
-      for (size_t i = 0; i < cut_b; ++i) second.knots.push_back(si_->cloneState(other.knots[i]));
-      for (size_t i = cut_a; i < parent.knots.size(); ++i)
-        second.knots.push_back(si_->cloneState(parent.knots[i]));
-      freeTrajectory(child);
-      for (size_t i = 0; i < cut_a; ++i) child.knots.push_back(si_->cloneState(parent.knots[i]));
-      for (size_t i = cut_b; i < other.knots.size(); ++i)
-        child.knots.push_back(si_->cloneState(other.knots[i]));
-      if (second.knots.size() - 2 <= max_knots_)
-        offer(std::move(second));
-      else
-        freeTrajectory(second);
-      if (child.knots.size() - 2 > max_knots_) {
+    case kCrossover:
+      if (!crossover(parent, child)) {
         freeTrajectory(child);
         return;
       }
       break;
-    }
-    case kRepair: {
-      // Repair the first collision of an infeasible member: a detour knot drawn around
-      // the last valid configuration before it, at growing distances.
-      std::vector<size_t> infeasible;
-      for (size_t i = 0; i < population_.size(); ++i) {
-        if (!population_[i].feasible && population_[i].last_valid != nullptr)
-          infeasible.push_back(i);
-      }
-      if (infeasible.empty() || interior() >= max_knots_) {
-        insertNear(
-            static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(child.knots.size()) - 2)));
-        break;
-      }
-      freeTrajectory(child);
-      const Trajectory& sick = population_[infeasible[static_cast<size_t>(
-          rng_.uniformInt(0, static_cast<int>(infeasible.size()) - 1))]];
-      child = copyTrajectory(sick);
-      const size_t seg = sick.last_valid_segment;
-      // A detour knot around the collision: valid states drawn at growing radii around
-      // the first invalid configuration on the segment, the smallest radius that has one.
-      ob::State* hit = si_->allocState();
-      const double d = si_->distance(child.knots[seg], child.knots[seg + 1]);
-      const double past = std::min(
-          1.0, sick.collision_fraction + 1e-3 * si_->getMaximumExtent() / std::max(d, 1e-12));
-      si_->getStateSpace()->interpolate(child.knots[seg], child.knots[seg + 1], past, hit);
-      // Prefer a bridge (valid motions to and from the knot); else keep the first valid knot.
-      ob::State* knot = si_->allocState();
-      ob::State* fallback = nullptr;
-      bool bridged = false;
-      for (double radius = 2e-2 * si_->getMaximumExtent();
-           !bridged && radius <= si_->getMaximumExtent(); radius *= 2.0) {
-        for (int attempt = 0; attempt < 4 && !bridged; ++attempt) {
-          sampler_->sampleUniformNear(knot, hit, radius);
-          si_->enforceBounds(knot);
-          if (!si_->isValid(knot)) continue;
-          if (fallback == nullptr) fallback = si_->cloneState(knot);
-          bridged = si_->checkMotion(child.knots[seg], knot) &&
-                    si_->checkMotion(knot, child.knots[seg + 1]);
-        }
-      }
-      if (!bridged && fallback != nullptr) si_->copyState(knot, fallback);
-      if (fallback != nullptr) si_->freeState(fallback);
-      si_->freeState(hit);
-      child.knots.insert(child.knots.begin() + static_cast<long>(seg) + 1, knot);
+    case kRepair:
+      repairCollision(child);
       break;
-    }
     case kWrap:
-      if (insertWrap(child, rng_.uniform01() < 0.5)) break;
-      [[fallthrough]];  // no room for the knots: retarget instead
-    case kRetarget:
-    case kCount: {
-      si_->freeState(child.knots.back());
-      child.knots.back() = newGoalState();
+      if (!insertWrap(child, rng_.uniform01() < 0.5)) retarget(child);
       break;
-    }
+    case kRetarget:
+    case kCount:
+      retarget(child);
+      break;
   }
   offer(std::move(child));
 }

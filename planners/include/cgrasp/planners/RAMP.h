@@ -74,6 +74,12 @@ class RAMP : public ompl::base::Planner {
   /// the objective is not yet satisfied; 0 returns at the first feasible member.
   void setImprovementGenerations(unsigned int n) { improvement_generations_ = n; }
   unsigned int getImprovementGenerations() const { return improvement_generations_; }
+  /// Generations without a better best member after which every other member is redrawn
+  /// at random (random immigrants: a population stuck behind one obstacle starts over).
+  void setStagnationGenerations(unsigned int n) { stagnation_generations_ = n; }
+  unsigned int getStagnationGenerations() const {
+    return static_cast<unsigned int>(stagnation_generations_);
+  }
 
  private:
   struct Trajectory {
@@ -91,8 +97,29 @@ class RAMP : public ompl::base::Planner {
   Trajectory copyTrajectory(const Trajectory& t) const;
   void freeTrajectory(Trajectory& t) const;
   void evaluate(Trajectory& t);
-  /// Applies one randomly chosen operator and offers the offspring to the population.
+  /// Applies one randomly chosen operator to a copy of a random member and offers the
+  /// offspring to the population. The operators (the original's, and two of cgrasp's):
   void generation();
+  /// Insert: a knot on a random segment (false when the trajectory has max_knots_).
+  bool insertKnot(Trajectory& t);
+  /// A knot after knot `after`: near its segment, or anywhere (half the time).
+  void insertKnotAfter(Trajectory& t, size_t after);
+  /// Delete: a random interior knot (false when there is none).
+  bool deleteKnot(Trajectory& t);
+  /// Change: an interior knot moved near where it was (a knot inserted if there is none).
+  void changeKnot(Trajectory& t);
+  /// Swap: two interior knots exchanged (a knot inserted if there are fewer than two).
+  void swapKnots(Trajectory& t);
+  /// Crossover: `child` becomes parent's head + another member's tail; the mirror child
+  /// is offered too. False when `child` has too many knots (it is then to be dropped).
+  bool crossover(const Trajectory& parent, Trajectory& child);
+  /// Repair: `child` becomes an infeasible member with a detour knot around its first
+  /// collision (an ordinary insertion when none is infeasible or there is no room).
+  void repairCollision(Trajectory& child);
+  /// Retarget: the goal knot becomes another goal state.
+  void retarget(Trajectory& t);
+  /// A random interior knot's index (the trajectory must have one).
+  size_t randomInterior(const Trajectory& t);
   void offer(Trajectory child);
   size_t bestIndex() const;
   /// Binary tournament: the fitter of two random members.
