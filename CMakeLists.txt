@@ -48,6 +48,7 @@ find_package(CLI11 REQUIRED)
 
 include(CgraspModule)
 
+add_subdirectory(common)
 add_subdirectory(kinematics)
 add_subdirectory(state_spaces)
 foreach(module goals validity planners benchmarks hw perception)

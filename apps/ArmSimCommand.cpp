@@ -4,9 +4,9 @@
 
 #include "CliSupport.h"
 #include "SignalStop.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/hw/UdpArmController.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 
 namespace cgrasp::cli {
 

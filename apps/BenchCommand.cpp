@@ -8,7 +8,7 @@
 
 #include "CliSupport.h"
 #include "cgrasp/benchmarks/GraspBenchmark.h"
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 
 namespace cgrasp::cli {
 

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "CliSupport.h"
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/validity/ExactPlanarChecker.h"
 #include "cgrasp/validity/FclChecker.h"
 #include "cgrasp/validity/Scene.h"

@@ -7,11 +7,10 @@
 #include <memory>
 
 #include "CliSupport.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/goals/ObjectCircle.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/perception/ObjectDetector.h"
-#include "cgrasp/perception/SceneWriter.h"
 #include "cgrasp/validity/Scene.h"
 
 namespace cgrasp::cli {

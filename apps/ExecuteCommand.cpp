@@ -10,13 +10,13 @@
 
 #include "CliSupport.h"
 #include "SignalStop.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/hw/SimulatedArm.h"
 #include "cgrasp/hw/TimeParameterization.h"
 #include "cgrasp/hw/TrajectoryCheck.h"
 #include "cgrasp/hw/TrajectoryFollower.h"
 #include "cgrasp/hw/TrajectorySink.h"
 #include "cgrasp/hw/UdpArm.h"
-#include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/planners/GraspPlanning.h"
 
 namespace cgrasp::cli {
@@ -137,8 +137,8 @@ int runExecute(const ExecuteOptions& o) {
     std::cout << std::fixed << std::setprecision(2);
     std::cout << "reached the final waypoint: " << report.setpoints << " setpoints over "
               << report.elapsed << " s, tracking error max " << std::setprecision(1)
-              << report.max_tracking_error * 1e3 << " mm, rms " << report.rms_tracking_error * 1e3 << " mm, " << report.late_ticks
-              << " late ticks\n";
+              << report.max_tracking_error * 1e3 << " mm, rms " << report.rms_tracking_error * 1e3
+              << " mm, " << report.late_ticks << " late ticks\n";
   }
   if (!report.reached()) {
     std::cerr << "cgrasp: execute: aborted (" << toString(report.outcome) << "): " << report.message

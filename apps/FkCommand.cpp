@@ -1,8 +1,8 @@
 #include <iostream>
 
 #include "CliSupport.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
 #include "cgrasp/kinematics/SpatialKinematics.h"
 

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "CliSupport.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/planners/SceneGenerator.h"
 
 namespace cgrasp::cli {

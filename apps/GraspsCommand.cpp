@@ -6,9 +6,9 @@
 
 #include "ArmDrawing.h"
 #include "CliSupport.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/goals/GraspCases.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
 
 namespace cgrasp::cli {

@@ -9,7 +9,7 @@
 #include "ArmDrawing.h"
 #include "CliSupport.h"
 #include "SceneDrawing.h"
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
 #include "cgrasp/planners/GraspPlanning.h"
 

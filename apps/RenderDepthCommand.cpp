@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "CliSupport.h"
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/perception/DepthRenderer.h"
 #include "cgrasp/validity/Scene.h"
 

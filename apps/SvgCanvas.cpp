@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 
 namespace cgrasp::cli {
 

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "CliSupport.h"
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/version.h"
 
 int main(int argc, char** argv) {

@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/planners/GraspPathSimplifier.h"
 #include "cgrasp/validity/Scene.h"
 

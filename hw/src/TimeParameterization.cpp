@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 
 namespace cgrasp {
 

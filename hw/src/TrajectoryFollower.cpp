@@ -6,8 +6,8 @@
 #include <sstream>
 #include <thread>
 
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/hw/WireProtocol.h"
-#include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/kinematics/SpatialKinematics.h"
 
 namespace cgrasp {

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <iomanip>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 
 namespace cgrasp {
 

@@ -5,8 +5,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/hw/WireProtocol.h"
-#include "cgrasp/kinematics/InputError.h"
 
 namespace cgrasp {
 

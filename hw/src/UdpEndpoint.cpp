@@ -12,7 +12,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 
 namespace cgrasp {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/kinematics/PlanarPrimitives.h"
 
 namespace cgrasp {

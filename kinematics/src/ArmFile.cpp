@@ -7,8 +7,8 @@
 #include <set>
 #include <sstream>
 
-#include "cgrasp/kinematics/InputError.h"
-#include "cgrasp/kinematics/detail/YamlReader.h"
+#include "cgrasp/common/InputError.h"
+#include "cgrasp/common/detail/YamlReader.h"
 
 namespace cgrasp {
 

@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 
 namespace cgrasp::perception {
 

@@ -7,7 +7,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/perception/ConvexHull.h"
 
 namespace cgrasp::perception {

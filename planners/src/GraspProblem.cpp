@@ -4,8 +4,8 @@
 #include <set>
 #include <sstream>
 
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/goals/ObjectCircle.h"
-#include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/validity/ExactPlanarChecker.h"
 #include "cgrasp/validity/FclChecker.h"
 #include "cgrasp/validity/StateValidity.h"

@@ -42,7 +42,7 @@
 #include <exception>
 #include <sstream>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/planners/GraspConnect.h"
 #include "cgrasp/planners/RAMP.h"
 

@@ -5,7 +5,7 @@
 #include <random>
 #include <sstream>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
 #include "cgrasp/planners/GraspPlanning.h"
 #include "cgrasp/planners/GraspProblem.h"
@@ -169,51 +169,6 @@ std::vector<GeneratedScene> generateScenes(const Arm& arm, int count,
     scenes.push_back(std::move(g));
   }
   return scenes;
-}
-
-std::string sceneToYaml(const Scene& scene, const std::string& arm, const std::string& comment) {
-  std::ostringstream os;
-  os << std::setprecision(10);
-  if (!comment.empty()) os << "# " << comment << "\n";
-  auto list = [&os](const SectionVector& v) {
-    os << "[";
-    for (int i = 0; i < v.size(); ++i) os << (i ? ", " : "") << v[i];
-    os << "]";
-  };
-  auto point = [&os](const Eigen::Vector2d& p) { os << "[" << p.x() << ", " << p.y() << "]"; };
-  os << "arm: " << arm << "\nstart: {kappa: ";
-  list(scene.start.kappa);
-  os << ", length: ";
-  list(scene.start.length);
-  os << "}\nwrap: " << scene.wrap << "\nsqueeze: " << scene.squeeze << "\ntarget: " << scene.target
-     << "\nobjects:\n";
-  for (const SceneObject& o : scene.objects) {
-    os << "  - {id: " << o.id << ", ";
-    switch (o.kind) {
-      case SceneObject::Kind::Circle:
-        os << "circle: {center: ";
-        point(o.center);
-        os << ", radius: " << o.radius << "}";
-        break;
-      case SceneObject::Kind::Box:
-        os << "box: {center: ";
-        point(o.center);
-        os << ", size: ";
-        point(o.size);
-        os << ", yaw: " << o.yaw << "}";
-        break;
-      case SceneObject::Kind::Polygon:
-        os << "polygon: [";
-        for (size_t i = 0; i < o.polygon.size(); ++i) {
-          if (i) os << ", ";
-          point(o.polygon[i]);
-        }
-        os << "]";
-        break;
-    }
-    os << "}\n";
-  }
-  return os.str();
 }
 
 }  // namespace cgrasp

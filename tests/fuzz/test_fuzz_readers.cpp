@@ -14,9 +14,9 @@
 #include <sstream>
 #include <thread>
 
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/ConfigurationFile.h"
-#include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/perception/Camera.h"
 #include "cgrasp/perception/DepthRenderer.h"
 #include "cgrasp/perception/Image.h"

@@ -2,9 +2,9 @@
 #include <random>
 
 #include "GraspCheck.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/goals/GraspCases.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 
 using namespace cgrasp;
 using cgrasp::test::centreOf;

@@ -13,9 +13,9 @@
 #include <thread>
 
 #include "GraspCheck.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/goals/GraspGoal.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/state_spaces/ContinuumStateSpace.h"
 
 using namespace cgrasp;

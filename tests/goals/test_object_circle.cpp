@@ -1,9 +1,9 @@
 #include <catch2/catch.hpp>
 #include <random>
 
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/goals/ObjectCircle.h"
 #include "cgrasp/goals/TangentPairs.h"
-#include "cgrasp/kinematics/InputError.h"
 
 using namespace cgrasp;
 using V = Eigen::Vector2d;

@@ -1,9 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/hw/TimeParameterization.h"
 #include "cgrasp/hw/TrajectoryCheck.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 
 using namespace cgrasp;
 

@@ -7,9 +7,9 @@
 #include <sstream>
 #include <string>
 
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/hw/TrajectorySink.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 
 using namespace cgrasp;
 

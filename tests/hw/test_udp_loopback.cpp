@@ -8,12 +8,12 @@
 #include <functional>
 #include <thread>
 
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/hw/TrajectoryFollower.h"
 #include "cgrasp/hw/UdpArm.h"
 #include "cgrasp/hw/UdpArmController.h"
 #include "cgrasp/hw/WireProtocol.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 
 using namespace cgrasp;
 

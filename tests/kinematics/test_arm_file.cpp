@@ -2,8 +2,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 
 using namespace cgrasp;
 using Catch::Matchers::Contains;

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/perception/Camera.h"
 #include "cgrasp/perception/DepthRenderer.h"
 
@@ -121,8 +121,8 @@ TEST_CASE("Depth of a table and a box under the overhead camera, computed by han
   // |x| <= 0.1 at depth 1.1, that is |u - 319.5| <= 0.1 / 1.1 * 525 = 47.73 px: column
   // 367 (47.5 px off) sees the top, column 368 (48.5 px) misses it, and its ray, widening
   // downwards, stays outside the box all the way to the table.
-  const CameraModel cam = loadCamera(std::string(CGRASP_SOURCE_DIR) +
-                                     "/data/cameras/kinect_overhead.yaml");
+  const CameraModel cam =
+      loadCamera(std::string(CGRASP_SOURCE_DIR) + "/data/cameras/kinect_overhead.yaml");
   const SceneObject box = SceneObject::makeBox("box", {0.0, 0.7}, {0.2, 0.2}, 0.0);
   const DepthImage empty = renderDepth(cam, {}, {});
   const DepthImage with_box = renderDepth(cam, {Prism{box, 0.1}}, {});

@@ -4,12 +4,11 @@
 #include <filesystem>
 #include <set>
 
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/perception/ConvexHull.h"
 #include "cgrasp/perception/DepthRenderer.h"
 #include "cgrasp/perception/ObjectDetector.h"
-#include "cgrasp/perception/SceneWriter.h"
 
 using namespace cgrasp;
 using namespace cgrasp::perception;

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/perception/Image.h"
 
 using namespace cgrasp;

@@ -1,8 +1,8 @@
 #include <ompl/base/SpaceInformation.h>
 #include <catch2/catch.hpp>
 
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/planners/PlannerRegistry.h"
 #include "cgrasp/state_spaces/ContinuumStateSpace.h"
 

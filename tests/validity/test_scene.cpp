@@ -2,8 +2,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/validity/ExactPlanarChecker.h"
 #include "cgrasp/validity/Scene.h"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 
 namespace cgrasp {
 

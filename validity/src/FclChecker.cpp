@@ -10,7 +10,7 @@
 #include <cmath>
 #include <limits>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/validity/ArcCapsules.h"
 #include "cgrasp/validity/ConvexDecomposition.h"
 

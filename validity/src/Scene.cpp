@@ -8,10 +8,10 @@
 #include <set>
 #include <sstream>
 
+#include "cgrasp/common/InputError.h"
+#include "cgrasp/common/detail/YamlReader.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/InputError.h"
 #include "cgrasp/kinematics/PlanarPrimitives.h"
-#include "cgrasp/kinematics/detail/YamlReader.h"
 
 namespace cgrasp {
 

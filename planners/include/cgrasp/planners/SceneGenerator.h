@@ -42,7 +42,4 @@ struct GeneratedScene {
 std::vector<GeneratedScene> generateScenes(const Arm& arm, int count,
                                            const SceneGeneratorOptions& options);
 
-/// The scene as scene-file YAML (CONVENTIONS.md §6), `arm` written as given.
-std::string sceneToYaml(const Scene& scene, const std::string& arm, const std::string& comment);
-
 }  // namespace cgrasp

@@ -69,6 +69,16 @@ Scene loadScene(const std::string& path);
 Scene parseScene(const std::string& yaml_text, const std::string& source,
                  const std::string& base_dir);
 
+/// The scene as the YAML of CONVENTIONS.md §6 (what loadScene reads back as the same
+/// scene, to 10 significant digits). `arm_ref` is what the `arm:` key says: a built-in name
+/// or a path (relative to the scene file). `comment`, if not empty, opens the text as a
+/// comment line. The one scene writer: `cgrasp generate`, `cgrasp detect --scene-out`.
+std::string sceneToYaml(const Scene& scene, const std::string& arm_ref,
+                        const std::string& comment = "");
+/// Writes sceneToYaml to `path`; throws InputError when it cannot.
+void writeSceneFile(const std::string& path, const Scene& scene, const std::string& arm_ref,
+                    const std::string& comment = "");
+
 /// Checks everything the contract requires of a scene, whether parsed or built in code:
 /// ids unique and non-empty, target present, polygons of >= 3 vertices that are simple and
 /// of non-zero area, finite numbers, positive radii and sizes, wrap in (0, 2], squeeze in

@@ -1,8 +1,8 @@
-#include "cgrasp/kinematics/detail/YamlReader.h"
+#include "cgrasp/common/detail/YamlReader.h"
 
 #include <cmath>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 
 namespace cgrasp::detail {
 
