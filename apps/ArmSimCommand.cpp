@@ -27,7 +27,7 @@ int runArmSim(const ArmSimOptions& o) {
   if (!(o.watchdog > o.tick)) throw InputError("--watchdog: must be longer than --tick");
   Configuration start = arm.midConfiguration();
   if (!o.start_kappa.empty() || !o.start_length.empty()) {
-    start = configurationFromOptions(arm, o.start_kappa, o.start_length, {}, false);
+    start = configurationFromOptions(arm, o.start_kappa, o.start_length, {}, false, "--start-");
   }
   UdpArmControllerOptions options;
   options.tick = o.tick;

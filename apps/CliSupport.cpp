@@ -49,14 +49,16 @@ void requireInRange(double v, const Range& r, const std::string& option, size_t 
 
 Configuration configurationFromOptions(const Arm& arm, const std::vector<double>& kappa,
                                        const std::vector<double>& length,
-                                       const std::vector<double>& phi, bool ignore_limits) {
+                                       const std::vector<double>& phi, bool ignore_limits,
+                                       const std::string& prefix) {
   const int n = arm.sectionCount();
-  requireCount(kappa, n, "--kappa", arm);
-  requireCount(length, n, "--length", arm);
-  if (!phi.empty()) requireCount(phi, n, "--phi", arm);
-  requireFinite(kappa, "--kappa");
-  requireFinite(length, "--length");
-  requireFinite(phi, "--phi");
+  const std::string k_opt = prefix + "kappa", s_opt = prefix + "length", p_opt = prefix + "phi";
+  requireCount(kappa, n, k_opt, arm);
+  requireCount(length, n, s_opt, arm);
+  if (!phi.empty()) requireCount(phi, n, p_opt, arm);
+  requireFinite(kappa, k_opt);
+  requireFinite(length, s_opt);
+  requireFinite(phi, p_opt);
   Configuration q(n);
   for (int i = 0; i < n; ++i) {
     const size_t k = static_cast<size_t>(i);
@@ -64,12 +66,12 @@ Configuration configurationFromOptions(const Arm& arm, const std::vector<double>
     q.length[i] = length[k];
     q.phi[i] = phi.empty() ? 0.0 : phi[k];
     if (q.length[i] < 0.0) {
-      throw InputError("--length[" + std::to_string(i) + "]: length must not be negative");
+      throw InputError(s_opt + "[" + std::to_string(i) + "]: length must not be negative");
     }
     if (!ignore_limits) {
-      requireInRange(q.kappa[i], arm.section(i).kappa, "--kappa", k);
-      requireInRange(q.length[i], arm.section(i).length, "--length", k);
-      requireInRange(q.phi[i], arm.section(i).phi.value_or(Range{0.0, 0.0}), "--phi", k);
+      requireInRange(q.kappa[i], arm.section(i).kappa, k_opt, k);
+      requireInRange(q.length[i], arm.section(i).length, s_opt, k);
+      requireInRange(q.phi[i], arm.section(i).phi.value_or(Range{0.0, 0.0}), p_opt, k);
     }
   }
   return q;

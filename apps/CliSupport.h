@@ -31,10 +31,12 @@ void requireFinite(const std::vector<double>& values, const std::string& option)
 
 /// A configuration from --kappa/--length (and --phi) values, checked against the arm:
 /// counts must equal the section count; values must be inside the ranges unless
-/// `ignore_limits`. Throws InputError naming the option and value.
+/// `ignore_limits`. Throws InputError naming the option and value; the options are
+/// `prefix` + "kappa", "length", "phi" ("--start-" for --start-kappa, say).
 Configuration configurationFromOptions(const Arm& arm, const std::vector<double>& kappa,
                                        const std::vector<double>& length,
-                                       const std::vector<double>& phi, bool ignore_limits);
+                                       const std::vector<double>& phi, bool ignore_limits,
+                                       const std::string& prefix = "--");
 
 nlohmann::json toJson(const Eigen::Vector2d& p);
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "CliSupport.h"
@@ -88,25 +89,19 @@ int runDetect(const DetectOptions& o) {
     d.roi_min = {o.roi[0], o.roi[2]};
     d.roi_max = {o.roi[1], o.roi[3]};
   }
-  try {
-    validateOptions(d);
-  } catch (const InputError& e) {
-    // Name the command-line option rather than the library field.
-    std::string what = e.what();
-    for (const auto& [field, option] :
-         std::vector<std::pair<std::string, std::string>>{{"max_height", "--max-height"},
-                                                          {"min_height", "--min-height"},
-                                                          {"cell_size", "--cell"},
-                                                          {"min_cluster_points", "--min-points"},
-                                                          {"min_cluster_area", "--min-area"},
-                                                          {"simplify_tolerance", "--simplify"}}) {
-      if (what.find("options: " + field + ":") != std::string::npos) {
-        what = option + what.substr(what.find(field) + field.size());
-        break;
-      }
-    }
-    throw InputError(what);
-  }
+  // Errors name the command-line options, not the library's fields.
+  validateOptions(d, [](const std::string& field) -> std::string {
+    static const std::map<std::string, std::string> options = {
+        {"max_height", "--max-height"},
+        {"min_height", "--min-height"},
+        {"cell_size", "--cell"},
+        {"min_cluster_points", "--min-points"},
+        {"min_cluster_area", "--min-area"},
+        {"simplify_tolerance", "--simplify"},
+        {"roi", "--roi"}};
+    const auto it = options.find(field);
+    return it == options.end() ? "options." + field : it->second;
+  });
 
   // The arm and start are checked before detection so that bad input never waits on it.
   std::unique_ptr<Scene> scene;
@@ -116,13 +111,8 @@ int runDetect(const DetectOptions& o) {
       throw InputError("--start-kappa and --start-length: give both or neither");
     }
     if (!o.start_kappa.empty()) {
-      try {
-        scene->start =
-            configurationFromOptions(scene->arm, o.start_kappa, o.start_length, {}, false);
-      } catch (const InputError& e) {
-        const std::string what = e.what();  // names --kappa/--length: say which options
-        throw InputError("--start-" + what.substr(what.rfind("--", 0) == 0 ? 2 : 0));
-      }
+      scene->start = configurationFromOptions(scene->arm, o.start_kappa, o.start_length, {}, false,
+                                              "--start-");
     }
     scene->wrap = o.wrap;
     scene->squeeze = o.squeeze;

@@ -103,7 +103,7 @@ int runExecute(const ExecuteOptions& o) {
   if (o.sim) {
     Configuration start = path.front();
     if (!o.sim_kappa.empty() || !o.sim_length.empty()) {
-      start = configurationFromOptions(scene.arm, o.sim_kappa, o.sim_length, {}, false);
+      start = configurationFromOptions(scene.arm, o.sim_kappa, o.sim_length, {}, false, "--sim-");
     }
     arm = std::make_unique<SimulatedArm>(scene.arm, start);
     if (o.fast) {

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
 #include "cgrasp/state_spaces/ContinuumStateSpace.h"
 
 namespace cgrasp {

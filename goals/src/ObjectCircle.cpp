@@ -7,15 +7,12 @@
 #include <sstream>
 #include <string>
 
-#include "cgrasp/kinematics/InputError.h"
+#include "cgrasp/common/InputError.h"
+#include "cgrasp/kinematics/PlanarPrimitives.h"
 
 namespace cgrasp {
 
 namespace {
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
 
 ObjectCircle diameterCircle(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return {0.5 * (a + b), 0.5 * (a - b).norm()};

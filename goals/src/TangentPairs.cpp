@@ -2,13 +2,9 @@
 
 #include <cmath>
 
-namespace cgrasp {
+#include "cgrasp/kinematics/PlanarPrimitives.h"
 
-namespace {
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-}  // namespace
+namespace cgrasp {
 
 std::vector<TangentPair> tangentPairs(const std::vector<Eigen::Vector2d>& polygon,
                                       const ObjectCircle& cir1, TangentPairRule rule) {

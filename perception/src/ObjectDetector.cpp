@@ -88,15 +88,18 @@ double topHeight(std::vector<double> h, double window) {
 
 }  // namespace
 
-void validateOptions(const DetectionOptions& o) {
-  auto fail = [](const std::string& key, const std::string& problem) {
-    throw InputError("detection options: " + key + ": " + problem);
+void validateOptions(const DetectionOptions& o, const OptionNamer& namer) {
+  auto name = [&namer](const std::string& field) {
+    return namer ? namer(field) : "options." + field;
+  };
+  auto fail = [&name](const std::string& key, const std::string& problem) {
+    throw InputError(name(key) + ": " + problem);
   };
   if (!std::isfinite(o.min_height) || !(o.min_height > 0.0)) {
     fail("min_height", "must be a positive height in metres, got " + num(o.min_height));
   }
   if (!(o.max_height > o.min_height)) {
-    fail("max_height", "must exceed min_height, got " + num(o.max_height));
+    fail("max_height", "must exceed " + name("min_height") + ", got " + num(o.max_height));
   }
   if (!std::isfinite(o.cell_size) || !(o.cell_size > 0.0)) {
     fail("cell_size", "must be positive, got " + num(o.cell_size));

@@ -58,6 +58,10 @@ struct GraspOptions {
   int refine_depth = 8;
   int refine_budget = 4000;
   int cover_depth = 2;
+  /// Cases 1-4: the lever (m) at which a change of section 1's heading is weighed against
+  /// a move of its tip when the start cells are shaped (about the reach of sections 2-3
+  /// to the object; it changes only how the search starts, never what it finds).
+  double cell_shape_lever = 0.4;
 };
 
 /// The outcome of one case for one set of object circles.

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -91,8 +92,13 @@ struct DetectionResult {
   int rejected_clusters = 0;   ///< clusters too small to be objects
 };
 
-/// Checks the options; throws InputError naming the offending field.
-void validateOptions(const DetectionOptions& options);
+/// What a caller calls each field of DetectionOptions ("min_height", "ransac.threshold",
+/// ...) in its error messages: a command line names its options, a config file its keys.
+using OptionNamer = std::function<std::string(const std::string& field)>;
+
+/// Throws InputError naming the first unusable field (through `name`: by default
+/// "options.<field>").
+void validateOptions(const DetectionOptions& options, const OptionNamer& name = nullptr);
 
 /// Detects the objects in a depth frame taken by `camera`. `rgb`, if given, must be
 /// registered to the depth image (same size, pixel for pixel, as the Kinect's registered
