@@ -9,9 +9,8 @@
 #include <iomanip>
 #include <iostream>
 
-#include "ArmDrawing.h"
 #include "CliSupport.h"
-#include "SceneDrawing.h"
+#include "PlanDrawing.h"
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/demo_data.h"
 #include "cgrasp/hw/TimeParameterization.h"
@@ -108,29 +107,7 @@ int runDemo(const DemoOptions& o) {
   }
 
   // The picture: what was detected, the grasp circles and the arm along its path.
-  SvgCanvas canvas(2, 1, 460.0);
-  std::vector<Eigen::Vector2d> backbone;
-  for (const auto& q : plan.path) {
-    for (const auto& p : planarBackbone(q, 4)) backbone.push_back(p.point);
-  }
-  const auto [centre, half] = sceneWindow(scene, backbone);
-  canvas.beginPanel(0, centre, half, "detected objects and the planned path");
-  drawSceneObjects(canvas, scene);
-  for (const auto& c : plan.circles) drawObjectCircle(canvas, c);
-  for (int k = 0; k <= 8; ++k) {
-    const double u = k / 8.0 * static_cast<double>(plan.path.size() - 1);
-    const size_t i = std::min(static_cast<size_t>(u), plan.path.size() - 2);
-    drawArm(canvas, scene.arm,
-            interpolate(plan.path[i], plan.path[i + 1], u - static_cast<double>(i)),
-            k == 8 ? 1.0 : 0.15 + 0.5 * k / 8.0);
-  }
-  const ObjectCircle& c = plan.circles.front();
-  canvas.beginPanel(1, c.center, std::max(0.2, 2.2 * c.radius),
-                    "grasp: case " + std::to_string(plan.grasp_case));
-  drawSceneObjects(canvas, scene);
-  for (const auto& circle : plan.circles) drawObjectCircle(canvas, circle);
-  drawArm(canvas, scene.arm, plan.path.back());
-  canvas.save(o.svg);
+  drawPlanFigure(o.svg, scene, plan, "detected objects and the planned path");
 
   const GraspTimings& g = problem.timings();
   if (o.json) {

@@ -8,6 +8,7 @@
 
 #include "ArmDrawing.h"
 #include "CliSupport.h"
+#include "PlanDrawing.h"
 #include "SceneDrawing.h"
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
@@ -35,40 +36,6 @@ nlohmann::json configurationJson(const Configuration& q) {
     length.push_back(q.length[i]);
   }
   return {{"kappa", kappa}, {"length", length}};
-}
-
-void drawPlan(const std::string& file, const GraspProblem& problem, const PlanResult& result) {
-  const Scene& scene = problem.scene();
-  SvgCanvas canvas(2, 1, 460.0);
-  std::vector<Eigen::Vector2d> backbone;
-  for (size_t i = 0; i + 1 < result.path.size(); ++i) {
-    for (int k = 0; k <= 10; ++k) {
-      for (const auto& p :
-           planarBackbone(interpolate(result.path[i], result.path[i + 1], k / 10.0), 4)) {
-        backbone.push_back(p.point);
-      }
-    }
-  }
-  const auto [centre, half] = sceneWindow(scene, backbone);
-  canvas.beginPanel(0, centre, half,
-                    "path: " + std::to_string(result.path.size()) + " waypoints, case " +
-                        std::to_string(result.grasp_case) + " (" + result.planner + ")");
-  drawSceneObjects(canvas, scene);
-  for (const auto& c : result.circles) drawObjectCircle(canvas, c);
-  // Snapshots along the interpolated path, faint to full as in the paper's Figs. 12, 14.
-  const int snapshots = 8;
-  for (int k = 0; k <= snapshots; ++k) {
-    const double u = static_cast<double>(k) / snapshots * (result.path.size() - 1);
-    const size_t i = std::min(static_cast<size_t>(u), result.path.size() - 2);
-    const Configuration q = interpolate(result.path[i], result.path[i + 1], u - i);
-    drawArm(canvas, scene.arm, q, k == snapshots ? 1.0 : 0.15 + 0.5 * k / snapshots);
-  }
-  const ObjectCircle& c = result.circles.front();
-  canvas.beginPanel(1, c.center, std::max(0.2, 2.2 * c.radius), "grasping configuration");
-  drawSceneObjects(canvas, scene);
-  for (const auto& circle : result.circles) drawObjectCircle(canvas, circle);
-  drawArm(canvas, scene.arm, result.path.back());
-  canvas.save(file);
 }
 
 int runPlan(const PlanOptions& o) {
@@ -120,7 +87,11 @@ int runPlan(const PlanOptions& o) {
     for (const auto& q : result.path) path.push_back(configurationJson(q));
     out["path"] = path;
     out["path_length"] = result.length;
-    if (!o.svg.empty()) drawPlan(o.svg, problem, result);
+    if (!o.svg.empty()) {
+      drawPlanFigure(o.svg, problem.scene(), result,
+                     "path: " + std::to_string(result.path.size()) + " waypoints, case " +
+                         std::to_string(result.grasp_case) + " (" + result.planner + ")");
+    }
   } else {
     out["reason"] = result.reason;
   }
