@@ -1,5 +1,6 @@
 /// \file TablePlane.h
-/// The table plane from a point cloud: RANSAC over three-point hypotheses (a fixed-seed
+/// The table plane from a point cloud: RANSAC (Fischler and Bolles, "Random sample
+/// consensus", CACM 1981) over three-point hypotheses (a fixed-seed
 /// generator, so the same cloud always gives the same plane), restricted to planes within a
 /// tilt of the base frame's +y (a calibrated camera knows roughly where "up" is, which keeps
 /// walls and box sides from winning), scored on an evenly strided subset for speed, then

@@ -1,6 +1,11 @@
 /// \file CertifiedMotionValidator.h
 /// Motion checking that cannot miss a collision along the linearly interpolated motion
-/// (CONVENTIONS.md §2), however thin the obstacle or fast the sweep.
+/// (CONVENTIONS.md §2), however thin the obstacle or fast the sweep: conservative
+/// advancement (Mirtich, "Impulse-based dynamic simulation of rigid body systems", 1996)
+/// applied to a motion in configuration space, in the form of exact motion validation of
+/// Schwarzer, Saha and Latombe, "Adaptive dynamic collision checking for single and
+/// multiple articulated robots in complex environments" (IEEE T-RO 2005): each step is
+/// the clearance over a bound on how fast any backbone point can move.
 ///
 /// Argument. Let D = displacementBound(a, b) (MotionBounds.h): every backbone point, followed
 /// at a fixed fraction of its section, moves by at most D along a -> b, and by at most

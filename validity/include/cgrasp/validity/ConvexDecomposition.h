@@ -1,7 +1,8 @@
 /// \file ConvexDecomposition.h
 /// Splitting a simple polygon into convex parts: ear-clipping triangulation followed by
-/// Hertel-Mehlhorn merging (drop a diagonal whenever the union stays convex), which leaves
-/// at most four times the optimal number of parts. A convex polygon stays one part.
+/// Hertel-Mehlhorn merging (Hertel and Mehlhorn, "Fast triangulation of simple polygons",
+/// FCT 1983: drop a diagonal whenever the union stays convex), which leaves at most four
+/// times the optimal number of parts. A convex polygon stays one part.
 #pragma once
 
 #include <Eigen/Core>
