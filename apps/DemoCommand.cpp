@@ -12,6 +12,7 @@
 #include "CliSupport.h"
 #include "PlanDrawing.h"
 #include "cgrasp/common/InputError.h"
+#include "cgrasp/common/Stopwatch.h"
 #include "cgrasp/demo_data.h"
 #include "cgrasp/hw/TimeParameterization.h"
 #include "cgrasp/hw/TrajectoryFollower.h"
@@ -35,10 +36,6 @@ struct DemoOptions {
   bool json = false;
 };
 
-double seconds(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 int runDemo(const DemoOptions& o) {
   ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o.seed));
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
@@ -56,9 +53,9 @@ int runDemo(const DemoOptions& o) {
   // 2. Object detection, then the scene the planner sees: detected outlines only. The
   //    target is chosen from the detections by the rule of `cgrasp run --target largest`:
   //    the largest footprint (the paper's operation 3 grasps the foam box beside a can).
-  const auto t_detect = std::chrono::steady_clock::now();
+  const Stopwatch t_detect;
   const perception::DetectionResult detection = perception::detectObjects(depth, camera, {});
-  const double detect_time = seconds(t_detect);
+  const double detect_time = t_detect.seconds();
   Scene scene(truth.arm);
   scene.start = truth.start;
   scene.wrap = truth.wrap;
@@ -79,10 +76,10 @@ int runDemo(const DemoOptions& o) {
   }
 
   // 3-4. Grasping configurations and the path.
-  const auto t_plan = std::chrono::steady_clock::now();
+  const Stopwatch t_plan;
   GraspProblem problem(scene);
   const PlanResult plan = planGrasp(problem, PlanRequest{});
-  const double plan_time = seconds(t_plan);
+  const double plan_time = t_plan.seconds();
   if (plan.status != PlanStatus::Exact) {
     std::cerr << "cgrasp: demo: " << plan.reason << '\n';
     return kNoSolution;

@@ -112,9 +112,11 @@ void requireScale(double depth_scale, const std::string& source) {
   }
 }
 
-DepthImage parsePgm(const std::string& bytes, const std::string& source, double depth_scale,
-                    bool ascii) {
-  HeaderReader header(bytes, source);
+/// Width, height and maximum value of a Netpbm header, each checked.
+struct NetpbmSize {
+  long width, height, maxval;
+};
+NetpbmSize readNetpbmSize(HeaderReader& header, const std::string& source) {
   const long w = header.integer("width");
   const long h = header.integer("height");
   requireSize(w, h, source);
@@ -122,6 +124,13 @@ DepthImage parsePgm(const std::string& bytes, const std::string& source, double 
   if (maxval < 1 || maxval > 65535) {
     fail(source, "maximum value " + std::to_string(maxval) + " is out of range (1..65535)");
   }
+  return {w, h, maxval};
+}
+
+DepthImage parsePgm(const std::string& bytes, const std::string& source, double depth_scale,
+                    bool ascii) {
+  HeaderReader header(bytes, source);
+  const auto [w, h, maxval] = readNetpbmSize(header, source);
   DepthImage image(static_cast<int>(w), static_cast<int>(h));
   const size_t n = image.depth.size();
   if (ascii) {
@@ -257,13 +266,7 @@ void writeDepthImage(const std::string& path, const DepthImage& image, double de
 RgbImage parsePpm(const std::string& bytes, const std::string& source) {
   if (bytes.substr(0, 2) != "P6") fail(source, "not a colour image: expected a binary PPM (P6)");
   HeaderReader header(bytes, source);
-  const long w = header.integer("width");
-  const long h = header.integer("height");
-  requireSize(w, h, source);
-  const long maxval = header.integer("maximum value");
-  if (maxval < 1 || maxval > 65535) {
-    fail(source, "maximum value " + std::to_string(maxval) + " is out of range (1..65535)");
-  }
+  const auto [w, h, maxval] = readNetpbmSize(header, source);
   const size_t offset = header.endOfHeader();
   RgbImage image(static_cast<int>(w), static_cast<int>(h));
   const size_t bps = maxval > 255 ? 2 : 1;

@@ -4,18 +4,13 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include <algorithm>
-#include <chrono>
+
+#include "cgrasp/common/Stopwatch.h"
 
 namespace cgrasp {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-
-namespace {
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
 
 const char* toString(PlanStatus status) {
   switch (status) {
@@ -61,9 +56,9 @@ PlanResult planGrasp(GraspProblem& problem, const PlanRequest& request) {
   ss->setPlanner(PlannerRegistry::instance().allocate(request.planner, ss->getSpaceInformation(),
                                                       request.parameters));
   // The inline timed condition avoids the helper thread SimpleSetup::solve(double) starts.
-  auto t0 = std::chrono::steady_clock::now();
+  Stopwatch stopwatch;
   const ob::PlannerStatus status = ss->solve(ob::timedPlannerTerminationCondition(request.time));
-  result.timings.planning = secondsSince(t0);
+  result.timings.planning = stopwatch.seconds();
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss->haveExactSolutionPath()) {
     result.status = PlanStatus::Failed;
     result.reason = std::string("the planner returned '") + status.asString() + "' within " +
@@ -71,9 +66,9 @@ PlanResult planGrasp(GraspProblem& problem, const PlanRequest& request) {
     return result;
   }
   og::PathGeometric path = ss->getSolutionPath();
-  t0 = std::chrono::steady_clock::now();
+  stopwatch.restart();
   if (request.simplify) simplifyGraspPath(path, problem.goal().get(), request.simplification);
-  result.timings.simplification = secondsSince(t0);
+  result.timings.simplification = stopwatch.seconds();
 
   for (size_t i = 0; i < path.getStateCount(); ++i) {
     result.path.push_back(problem.space()->configuration(path.getState(i)));
@@ -95,9 +90,9 @@ PlanResult planGrasp(GraspProblem& problem, const PlanRequest& request) {
   };
   result.end_snap = std::max(largestChange(result.planner_start, result.path.front()),
                              largestChange(result.planner_end, result.path.back()));
-  t0 = std::chrono::steady_clock::now();
+  stopwatch.restart();
   const bool verified = result.end_snap <= kMaxEndSnap && verifyGraspPath(problem, result.path);
-  result.timings.verification = secondsSince(t0);
+  result.timings.verification = stopwatch.seconds();
   if (!verified) {
     result.status = PlanStatus::Failed;
     result.reason = result.end_snap > kMaxEndSnap

@@ -1,10 +1,10 @@
 #include "cgrasp/planners/GraspProblem.h"
 
-#include <chrono>
 #include <set>
 #include <sstream>
 
 #include "cgrasp/common/InputError.h"
+#include "cgrasp/common/Stopwatch.h"
 #include "cgrasp/goals/ObjectCircle.h"
 #include "cgrasp/validity/ExactPlanarChecker.h"
 #include "cgrasp/validity/FclChecker.h"
@@ -16,9 +16,6 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace {
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 ObjectCircle grown(const ObjectCircle& c, double offset) {
   return {c.center, c.radius + offset};
@@ -48,12 +45,12 @@ GraspProblem::GraspProblem(Scene scene, const GraspProblemOptions& options)
   const Arm& arm = scene_.arm;
   const SceneObject& target = scene_.targetObject();
 
-  auto t0 = std::chrono::steady_clock::now();
+  Stopwatch stopwatch;
   const int tip = arm.sectionCount() - 1;
   circles_ = graspCircles(target, arm.section(tip).radius - scene_.squeeze);
-  timings_.object_circles = secondsSince(t0);
+  timings_.object_circles = stopwatch.seconds();
 
-  t0 = std::chrono::steady_clock::now();
+  stopwatch.restart();
   GraspOptions grasp = options.grasp;
   grasp.wrap = scene_.wrap;
   sets_.push_back(solveGrasps(arm, circles_.enclosing, grasp));
@@ -61,9 +58,9 @@ GraspProblem::GraspProblem(Scene scene, const GraspProblemOptions& options)
     sets_.push_back(solveGrasps(arm, circles_.pairs[k].cir1, circles_.pairs[k].cir2, grasp,
                                 static_cast<int>(k)));
   }
-  timings_.grasping_configurations = secondsSince(t0);
+  timings_.grasping_configurations = stopwatch.seconds();
 
-  t0 = std::chrono::steady_clock::now();
+  stopwatch.restart();
   space_ = std::make_shared<ContinuumStateSpace>(arm);
   if (options.checker == CheckerKind::Fcl) {
     checker_ = std::make_shared<FclChecker>(scene_, FclCheckerOptions{options.capsule_excess});
@@ -127,7 +124,7 @@ GraspProblem::GraspProblem(Scene scene, const GraspProblemOptions& options)
   }
   reason_ = why.str();
   if (goal_) setup_->setGoal(goal_);
-  timings_.problem_setup = secondsSince(t0);
+  timings_.problem_setup = stopwatch.seconds();
 }
 
 std::vector<int> GraspProblem::freeCases() const {

@@ -94,21 +94,24 @@ double pointSegmentSquared(const Eigen::Vector2d& q, const Eigen::Vector2d& a,
 /// normals), tested cheapest first. Only the common normals need trigonometry (one atan2
 /// and a sincos each), and only when the arc's full circle comes near the segment's line.
 ///
-/// With a finite `r` the question is boolean: the result is below r exactly when the
-/// distance is, and the search stops at the first candidate below r (the segment's ends are
-/// tested only where `test_a` / `test_b`: a polygon's vertices are tested once, as points).
-/// With r infinite the result is the exact distance.
-double segmentDistance(const SectionGeometry& g, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                       double r = kInf, bool test_a = true, bool test_b = true) {
-  const bool boolean = r < kInf;
+/// `boolean` (a compile-time choice: this is the checker's hot path) asks whether the
+/// distance is below r: the result is below r exactly when the distance is, and the search
+/// stops at the first candidate below r (the segment's ends are tested only where `test_a`
+/// / `test_b`: a polygon's vertices are tested once, as points). Otherwise the result is
+/// the exact distance (r, test_a and test_b unused).
+template <bool boolean>
+double segmentDistanceTo(const SectionGeometry& g, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b, double r, bool test_a, bool test_b) {
   const Eigen::Vector2d d = b - a;
   const double len2 = d.squaredNorm();
-  double best = std::sqrt(
-      std::min(pointSegmentSquared(g.p0, a, d, len2), pointSegmentSquared(g.p1, a, d, len2)));
-  if (boolean) {
-    if (best < r || (test_a && pointNear(g, a, r)) || (test_b && pointNear(g, b, r))) return 0.0;
+  const double best2 =
+      std::min(pointSegmentSquared(g.p0, a, d, len2), pointSegmentSquared(g.p1, a, d, len2));
+  double best = kInf;
+  if constexpr (boolean) {
+    if (best2 < r * r || (test_a && pointNear(g, a, r)) || (test_b && pointNear(g, b, r)))
+      return 0.0;
   } else {
-    best = std::min({best, pointDistance(g, a), pointDistance(g, b)});
+    best = std::min({std::sqrt(best2), pointDistance(g, a), pointDistance(g, b)});
   }
   const double len = std::sqrt(len2);
   if (!(len > 0.0) || best == 0.0) return best;
@@ -149,15 +152,23 @@ double segmentDistance(const SectionGeometry& g, const Eigen::Vector2d& a, const
     const Eigen::Vector2d x =
         g.p0 + (w * sincFrom(th, sn)) * g.t + (w * coscFrom(th, sn, cs)) * g.n;
     best = std::min(best, std::sqrt(pointSegmentSquared(x, a, d, len2)));
-    if (boolean && best < r) return best;
+    if constexpr (boolean) {
+      if (best < r) return best;
+    }
   }
   return best;
+}
+
+/// Exact distance from the arc to the segment [a, b].
+double segmentDistance(const SectionGeometry& g, const Eigen::Vector2d& a,
+                       const Eigen::Vector2d& b) {
+  return segmentDistanceTo<false>(g, a, b, kInf, true, true);
 }
 
 /// True when the distance from the arc to the segment [a, b] is below r (r > 0).
 bool segmentNear(const SectionGeometry& g, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                  double r, bool test_a, bool test_b) {
-  return segmentDistance(g, a, b, r, test_a, test_b) < r;
+  return segmentDistanceTo<true>(g, a, b, r, test_a, test_b) < r;
 }
 
 /// The geometry of one arc, as sectionGeometry computes it for a configuration.
