@@ -46,7 +46,7 @@ int runArmSim(const ArmSimOptions& o) {
                {"malformed", c.malformed},
                {"stops", c.stops},
                {"watchdog_holds", c.watchdog_holds},
-               {"states_sent", c.states_sent}});
+               {"states", c.states}});
   } else {
     std::cout << "received " << c.received << ", accepted " << c.accepted << ", rejected "
               << c.rejected << ", ignored (late or repeated) " << c.ignored << ", malformed "

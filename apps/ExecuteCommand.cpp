@@ -38,12 +38,6 @@ struct ExecuteOptions {
   bool json = false;
 };
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-}
-
 /// Runs the follower in its own thread; SIGINT/SIGTERM abort it (STOP is sent).
 FollowReport drive(ArmInterface& arm, FollowerClock& clock, const FollowerOptions& options,
                    const Trajectory& trajectory) {
@@ -128,9 +122,9 @@ int runExecute(const ExecuteOptions& o) {
   out["max_tracking_error"] = report.max_tracking_error;
   out["rms_tracking_error"] = report.rms_tracking_error;
   out["elapsed"] = report.elapsed;
-  out["lateness"] = {{"median", quantile(report.lateness, 0.5)},
-                     {"p99", quantile(report.lateness, 0.99)},
-                     {"max", quantile(report.lateness, 1.0)}};
+  out["lateness"] = {{"median", report.latenessQuantile(0.5)},
+                     {"p99", report.latenessQuantile(0.99)},
+                     {"max", report.latenessQuantile(1.0)}};
   if (o.json) {
     printJson(out);
   } else if (report.reached()) {

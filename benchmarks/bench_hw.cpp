@@ -47,11 +47,6 @@ void BM_DecodeMessage(benchmark::State& state) {
 }
 BENCHMARK(BM_DecodeMessage);
 
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-}
-
 // One real-time run of `seconds` of trajectory at the given rate (Hz).
 void BM_FollowerLateness(benchmark::State& state) {
   const double period = 1.0 / static_cast<double>(state.range(0));
@@ -77,9 +72,9 @@ void BM_FollowerLateness(benchmark::State& state) {
     server.join();
   }
   state.counters["ticks"] = static_cast<double>(report.lateness.size());
-  state.counters["late_median_us"] = 1e6 * quantile(report.lateness, 0.5);
-  state.counters["late_p99_us"] = 1e6 * quantile(report.lateness, 0.99);
-  state.counters["late_max_us"] = 1e6 * quantile(report.lateness, 1.0);
+  state.counters["late_median_us"] = 1e6 * report.latenessQuantile(0.5);
+  state.counters["late_p99_us"] = 1e6 * report.latenessQuantile(0.99);
+  state.counters["late_max_us"] = 1e6 * report.latenessQuantile(1.0);
   state.counters["late_ticks"] = static_cast<double>(report.late_ticks);
   state.counters["skipped"] = static_cast<double>(report.skipped_ticks);
   state.counters["reached"] = report.reached() ? 1.0 : 0.0;

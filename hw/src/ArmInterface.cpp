@@ -22,34 +22,30 @@ HardwareStatus ArmInterface::fail(HardwareStatus status) {
   return status;
 }
 
-HardwareStatus ArmInterface::configure() {
-  if (state_ != LifecycleState::kUnconfigured && state_ != LifecycleState::kError) {
-    return HardwareStatus::error(std::string("configure: the arm is ") + toString(state_));
-  }
-  HardwareStatus s = onConfigure();
+HardwareStatus ArmInterface::transition(const char* name, bool allowed, LifecycleState to,
+                                        HardwareStatus (ArmInterface::*callback)()) {
+  if (!allowed)
+    return HardwareStatus::error(std::string(name) + ": the arm is " + toString(state_));
+  HardwareStatus s = (this->*callback)();
   if (!s.isOk()) return fail(std::move(s));
-  state_ = LifecycleState::kInactive;
+  state_ = to;
   return s;
+}
+
+HardwareStatus ArmInterface::configure() {
+  return transition("configure",
+                    state_ == LifecycleState::kUnconfigured || state_ == LifecycleState::kError,
+                    LifecycleState::kInactive, &ArmInterface::onConfigure);
 }
 
 HardwareStatus ArmInterface::activate() {
-  if (state_ != LifecycleState::kInactive) {
-    return HardwareStatus::error(std::string("activate: the arm is ") + toString(state_));
-  }
-  HardwareStatus s = onActivate();
-  if (!s.isOk()) return fail(std::move(s));
-  state_ = LifecycleState::kActive;
-  return s;
+  return transition("activate", state_ == LifecycleState::kInactive, LifecycleState::kActive,
+                    &ArmInterface::onActivate);
 }
 
 HardwareStatus ArmInterface::deactivate() {
-  if (state_ != LifecycleState::kActive) {
-    return HardwareStatus::error(std::string("deactivate: the arm is ") + toString(state_));
-  }
-  HardwareStatus s = onDeactivate();
-  if (!s.isOk()) return fail(std::move(s));
-  state_ = LifecycleState::kInactive;
-  return s;
+  return transition("deactivate", state_ == LifecycleState::kActive, LifecycleState::kInactive,
+                    &ArmInterface::onDeactivate);
 }
 
 HardwareStatus ArmInterface::read(double time, double period) {

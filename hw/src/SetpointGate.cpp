@@ -1,7 +1,8 @@
 #include "cgrasp/hw/SetpointGate.h"
 
 #include <cmath>
-#include <sstream>
+
+#include "cgrasp/hw/TrajectoryCheck.h"
 
 namespace cgrasp {
 
@@ -16,26 +17,10 @@ SetpointGate::SetpointGate(const Arm& arm, GateOptions options)
 
 bool SetpointGate::withinRates(const Configuration& from, const Configuration& to, double seconds,
                                std::string* reason) const {
-  const double allowance = (1.0 + options_.rate_slack) * std::max(seconds, 0.0);
-  for (int i = 0; i < arm_.sectionCount(); ++i) {
-    const SectionSpec& s = arm_.section(i);
-    const double changes[3] = {to.kappa[i] - from.kappa[i], to.length[i] - from.length[i],
-                               wrapAngle(to.phi[i] - from.phi[i])};
-    const double rates[3] = {s.kappa_rate, s.length_rate, s.phi_rate};
-    const char* names[3] = {"kappa", "length", "phi"};
-    for (int v = 0; v < 3; ++v) {
-      if (std::abs(changes[v]) > rates[v] * allowance + kAbsoluteSlack) {
-        if (reason) {
-          std::ostringstream os;
-          os << names[v] << "[" << i << "] changes by " << changes[v] << " in " << seconds
-             << " s, beyond its rate " << rates[v];
-          *reason = os.str();
-        }
-        return false;
-      }
-    }
-  }
-  return true;
+  const std::string why =
+      rateViolation(arm_, from, to, seconds, 1.0 + options_.rate_slack, kAbsoluteSlack);
+  if (reason && !why.empty()) *reason = why;
+  return why.empty();
 }
 
 SetpointVerdict SetpointGate::onSetpoint(const wire::Message& setpoint,

@@ -48,7 +48,7 @@ wire::Message SimulatedController::tick(double now) {
   state.flags = gate_.takeFlags();
   state.time = now;
   state.q = dynamics_.measured();
-  ++counters_.states_sent;
+  ++counters_.states;
   return state;
 }
 

@@ -46,6 +46,15 @@ void SteadyClock::sleepUntil(double time) {
       steady_clock::time_point(duration_cast<steady_clock::duration>(duration<double>(time))));
 }
 
+double FollowReport::latenessQuantile(double q) const {
+  if (lateness.empty()) return 0.0;
+  std::vector<double> sorted = lateness;
+  const auto k =
+      static_cast<size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(sorted.size() - 1) + 0.5);
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(k), sorted.end());
+  return sorted[k];
+}
+
 double sectionTipDistance(const Configuration& a, const Configuration& b) {
   const auto ta = spatialTips(a);
   const auto tb = spatialTips(b);

@@ -93,22 +93,25 @@ CertifiedMotionValidator::TargetClearance CertifiedMotionValidator::wrapClearanc
 
 MotionCertificate CertifiedMotionValidator::certify(const Configuration& a,
                                                     const Configuration& b) const {
-  return certify(a, b, false);
+  // The end first: most invalid motions end in an invalid state (OMPL does the same).
+  if (!checker_->isValid(b)) {
+    MotionCertificate cert;
+    cert.checks = 1;
+    return cert;
+  }
+  return certifyChecked(a, b, wrapClearance(a, b), 1);
 }
 
-MotionCertificate CertifiedMotionValidator::certify(const Configuration& a, const Configuration& b,
-                                                    bool end_checked) const {
+MotionCertificate CertifiedMotionValidator::certifyChecked(const Configuration& a,
+                                                           const Configuration& b,
+                                                           TargetClearance clearance,
+                                                           int checks_made) const {
   MotionCertificate cert;
+  cert.checks = checks_made;
   const CollisionChecker& checker = *checker_;
-  // The end first: most invalid motions end in an invalid state (OMPL does the same).
-  if (!end_checked) {
-    cert.checks = 1;
-    if (!checker.isValid(b)) return cert;
-  }
   if (!checker.withinLimits(a)) return cert;
   // A wrapping motion keeps the distal section off the target (file comment) and moves no
   // other section: the target is not looked at (a cap of -inf skips it).
-  const TargetClearance clearance = wrapClearance(a, b);
   const bool wrap = clearance != TargetClearance::None;
   const double no_target = -std::numeric_limits<double>::infinity();
   auto accept = [&cert] {
@@ -213,11 +216,17 @@ bool CertifiedMotionValidator::rejectQuickly(const Configuration& a, const Confi
 
 bool CertifiedMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
   const Configuration a = space_->configuration(s1), b = space_->configuration(s2);
-  if (!checker_->isValid(b) || rejectQuickly(a, b, wrapClearance(a, b) != TargetClearance::None)) {
+  if (!checker_->isValid(b)) {
     count(false);
     return false;
   }
-  const MotionCertificate cert = certify(a, b, true);
+  // One wrap test serves the quick rejection and the certification.
+  const TargetClearance clearance = wrapClearance(a, b);
+  if (rejectQuickly(a, b, clearance != TargetClearance::None)) {
+    count(false);
+    return false;
+  }
+  const MotionCertificate cert = certifyChecked(a, b, clearance, 0);
   count(cert.valid);
   return cert.valid;
 }

@@ -110,6 +110,9 @@ class ArmInterface {
 
  private:
   HardwareStatus fail(HardwareStatus status);
+  /// Runs `callback` and moves to `to` when `allowed` in the current state.
+  HardwareStatus transition(const char* name, bool allowed, LifecycleState to,
+                            HardwareStatus (ArmInterface::*callback)());
   Arm arm_;
   LifecycleState state_ = LifecycleState::kUnconfigured;
   std::vector<ArmState> states_;

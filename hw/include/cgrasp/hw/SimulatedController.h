@@ -21,7 +21,7 @@ struct ControllerCounters {
   uint64_t malformed = 0;       ///< dropped: wrong size, magic, version, type, N or CRC
   uint64_t stops = 0;           ///< STOPs
   uint64_t watchdog_holds = 0;  ///< holds started by the watchdog
-  uint64_t states_sent = 0;     ///< STATEs produced
+  uint64_t states = 0;          ///< STATEs produced (one per tick; sent once there is a peer)
 };
 
 class SimulatedController {

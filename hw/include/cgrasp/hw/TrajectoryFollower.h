@@ -105,6 +105,8 @@ struct FollowReport {
   Configuration final_state;            ///< the last measured state
   std::vector<TrackedState> recording;  ///< with FollowerOptions::record
   bool reached() const { return outcome == FollowOutcome::kReached; }
+  /// The q-quantile (0 median, 1 max: q in [0, 1]) of the ticks' lateness, s; 0 if none.
+  double latenessQuantile(double q) const;
 };
 
 /// Largest distance (m) between corresponding section tips of two configurations.

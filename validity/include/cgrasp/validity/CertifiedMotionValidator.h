@@ -119,16 +119,18 @@ class CertifiedMotionValidator : public ompl::base::MotionValidator {
 
  private:
   void count(bool valid) const;
-  /// certify(), skipping the end state's check when the caller has made it.
-  MotionCertificate certify(const Configuration& a, const Configuration& b, bool end_checked) const;
+  /// How a wrapping motion keeps the distal section off the target (file comment).
+  enum class TargetClearance { None, Forgiven, Strict };
+  /// certify() after the end state's check (the caller made it and counts it in
+  /// `checks_made`), with a -> b's wrapClearance already known.
+  MotionCertificate certifyChecked(const Configuration& a, const Configuration& b,
+                                   TargetClearance clearance, int checks_made) const;
   /// True when a coarse sample of the motion already holds a state that no certificate
   /// can pass (provedInvalid), so that both checkMotion overloads judge alike.
   bool rejectQuickly(const Configuration& a, const Configuration& b, bool wrap) const;
   /// True when q presses an object or another section, or the target deeper than the
   /// forgiveness (not looked at in a wrapping motion): certification would stop there.
   bool provedInvalid(const Configuration& q, bool wrap) const;
-  /// How a wrapping motion keeps the distal section off the target (file comment).
-  enum class TargetClearance { None, Forgiven, Strict };
   /// None unless a -> b is a wrapping motion whose bounding circle holds the target.
   TargetClearance wrapClearance(const Configuration& a, const Configuration& b) const;
   /// Whether the target lies within the disk (center, radius) shrunk by the distal need:
