@@ -207,8 +207,9 @@ bool CertifiedMotionValidator::rejectQuickly(const Configuration& a, const Confi
     for (int k = stride; k < samples; k += 2 * stride) {
       const Configuration q = interpolate(a, b, static_cast<double>(k) / samples);
       // Between checked states certification forgives the target up to f: a sample that
-      // presses it less must not reject what the other overload accepts.
-      if (!checker_->isValid(q) && provedInvalid(q, wrap)) return true;
+      // presses it less must not reject what the other overload accepts. One sign query
+      // answers it (a sample between two in-range ends is in range: the limits are convex).
+      if (!checker_->withinLimits(q) || provedInvalid(q, wrap)) return true;
     }
   }
   return false;
