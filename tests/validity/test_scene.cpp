@@ -77,6 +77,37 @@ TEST_CASE("the example scene and the §6 text load with every key") {
   REQUIRE(far_end.y() == Approx(-std::sin(0.5)).margin(1e-3));
 }
 
+TEST_CASE("the physical keys of §10 default, parse, round-trip and are validated") {
+  const Scene plain = parseScene(kBase, "plain.yaml", ".");
+  REQUIRE(plain.table_friction == 0.5);
+  REQUIRE(plain.objects[0].height == 0.1);
+  REQUIRE(plain.objects[0].mass == 0.3);
+  REQUIRE(plain.objects[0].friction == 0.8);
+  const std::string physical =
+      replaced("{id: can,", "{id: can, height: 0.12, mass: 0.4, friction: 0.6,") +
+      "table_friction: 0.3\n";
+  const Scene s = parseScene(physical, "physical.yaml", ".");
+  REQUIRE(s.table_friction == 0.3);
+  REQUIRE(s.objects[1].height == 0.12);
+  REQUIRE(s.objects[1].mass == 0.4);
+  REQUIRE(s.objects[1].friction == 0.6);
+  REQUIRE(s.objects[0].mass == 0.3);
+  const Scene back = parseScene(sceneToYaml(s, "octarm"), "back.yaml", ".");
+  REQUIRE(back.table_friction == 0.3);
+  REQUIRE(back.objects[1].height == 0.12);
+  REQUIRE(back.objects[1].mass == 0.4);
+  REQUIRE(back.objects[1].friction == 0.6);
+  REQUIRE(back.objects[2].friction == 0.8);
+  // Defaults are not written: a planning scene stays as short as §6 shows it.
+  REQUIRE(sceneToYaml(plain, "octarm").find("friction") == std::string::npos);
+  requireError(replaced("{id: can,", "{id: can, mass: 0,"), {"objects[1].mass", "positive"});
+  requireError(replaced("{id: can,", "{id: can, height: -0.1,"), {"objects[1].height"});
+  requireError(replaced("{id: can,", "{id: can, friction: -1,"), {"objects[1].friction"});
+  requireError(replaced("{id: can,", "{id: can, friction: .nan,"), {"objects[1].friction"});
+  requireError(kBase + "table_friction: -0.2\n", {"table_friction", "negative"});
+  requireError(kBase + "table_friction: [1]\n", {"table_friction"});
+}
+
 TEST_CASE("an arm path is relative to the scene file") {
   const auto dir = std::filesystem::temp_directory_path() / "cgrasp_scene_test";
   std::filesystem::create_directories(dir / "arms");
@@ -106,7 +137,8 @@ TEST_CASE("bad scene files are one-line errors naming the file, key and value") 
     requireError(kBase + "colour: red\n", {"colour", "unknown key"});
   }
   SECTION("unknown key in an object") {
-    requireError(replaced("{id: can,", "{id: can, mass: 2,"), {"objects[1].mass", "unknown key"});
+    requireError(replaced("{id: can,", "{id: can, colour: red,"),
+                 {"objects[1].colour", "unknown key"});
   }
   SECTION("unknown key in a circle") {
     requireError(replaced("radius: 0.05}", "radius: 0.05, r: 1}"), {"objects[1].circle.r"});

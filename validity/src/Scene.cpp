@@ -49,13 +49,16 @@ class SceneParser : private detail::YamlReader {
   Scene parse(const std::string& text) {
     const YAML::Node root = load(text);
     if (!root.IsMap()) fail("", "expected a mapping with arm, start, target and objects");
-    checkKeys(root, "", {"arm", "start", "wrap", "squeeze", "target", "objects"});
+    checkKeys(root, "", {"arm", "start", "wrap", "squeeze", "table_friction", "target", "objects"});
     Scene scene(loadSceneArm(root["arm"] ? scalar(root["arm"], "arm") : "octarm"));
     scene.source = source();
     if (!root["start"]) fail("start", "missing");
     scene.start = start(root["start"], scene.arm);
     if (root["wrap"]) scene.wrap = number(root["wrap"], "wrap");
     if (root["squeeze"]) scene.squeeze = number(root["squeeze"], "squeeze");
+    if (root["table_friction"]) {
+      scene.table_friction = number(root["table_friction"], "table_friction");
+    }
     if (!root["target"]) fail("target", "missing");
     scene.target = scalar(root["target"], "target");
     const YAML::Node objects = root["objects"];
@@ -123,8 +126,16 @@ class SceneParser : private detail::YamlReader {
   }
 
   SceneObject object(const YAML::Node& node, const std::string& where) const {
+    SceneObject o = outline(node, where);
+    if (node["height"]) o.height = number(node["height"], where + ".height");
+    if (node["mass"]) o.mass = number(node["mass"], where + ".mass");
+    if (node["friction"]) o.friction = number(node["friction"], where + ".friction");
+    return o;
+  }
+
+  SceneObject outline(const YAML::Node& node, const std::string& where) const {
     if (!node.IsMap()) fail(where, "expected a mapping with id and a polygon, circle or box");
-    checkKeys(node, where, {"id", "polygon", "circle", "box"});
+    checkKeys(node, where, {"id", "polygon", "circle", "box", "height", "mass", "friction"});
     if (!node["id"]) fail(where + ".id", "missing");
     const std::string id = scalar(node["id"], where + ".id");
     const int shapes = (node["polygon"] ? 1 : 0) + (node["circle"] ? 1 : 0) + (node["box"] ? 1 : 0);
@@ -247,6 +258,10 @@ void validateScene(const Scene& scene) {
   finite(scene.wrap, "wrap");
   if (!(scene.wrap > 0.0 && scene.wrap <= 2.0))
     fail("wrap", "must be in (0, 2], got " + num(scene.wrap));
+  finite(scene.table_friction, "table_friction");
+  if (scene.table_friction < 0.0) {
+    fail("table_friction", "must not be negative, got " + num(scene.table_friction));
+  }
   finite(scene.squeeze, "squeeze");
   if (scene.squeeze < 0.0) fail("squeeze", "must not be negative, got " + num(scene.squeeze));
   double min_radius = std::numeric_limits<double>::infinity();
@@ -286,6 +301,12 @@ void validateScene(const Scene& scene) {
     const std::string where = "objects[" + std::to_string(i) + "]";
     if (o.id.empty()) fail(where + ".id", "must not be empty");
     if (!ids.insert(o.id).second) fail(where + ".id", "duplicate id '" + o.id + "'");
+    finite(o.height, where + ".height");
+    finite(o.mass, where + ".mass");
+    finite(o.friction, where + ".friction");
+    if (!(o.height > 0.0)) fail(where + ".height", "must be positive, got " + num(o.height));
+    if (!(o.mass > 0.0)) fail(where + ".mass", "must be positive, got " + num(o.mass));
+    if (o.friction < 0.0) fail(where + ".friction", "must not be negative, got " + num(o.friction));
     switch (o.kind) {
       case SceneObject::Kind::Circle:
         finite(o.center.x(), where + ".circle.center[0]");

@@ -45,6 +45,13 @@ void object(YAML::Emitter& out, const SceneObject& o) {
       out << YAML::Key << "yaw" << YAML::Value << o.yaw << YAML::EndMap;
       break;
   }
+  // Physical keys only where they differ from §10's defaults, so that planning scenes stay
+  // as short as the conventions show them.
+  if (o.height != kDefaultObjectHeight) out << YAML::Key << "height" << YAML::Value << o.height;
+  if (o.mass != kDefaultObjectMass) out << YAML::Key << "mass" << YAML::Value << o.mass;
+  if (o.friction != kDefaultObjectFriction) {
+    out << YAML::Key << "friction" << YAML::Value << o.friction;
+  }
   out << YAML::EndMap;
 }
 }  // namespace
@@ -63,6 +70,9 @@ std::string sceneToYaml(const Scene& scene, const std::string& arm_ref,
   out << YAML::EndMap;
   out << YAML::Key << "wrap" << YAML::Value << scene.wrap;
   out << YAML::Key << "squeeze" << YAML::Value << scene.squeeze;
+  if (scene.table_friction != kDefaultTableFriction) {
+    out << YAML::Key << "table_friction" << YAML::Value << scene.table_friction;
+  }
   out << YAML::Key << "target" << YAML::Value << YAML::DoubleQuoted << scene.target;
   out << YAML::Key << "objects" << YAML::Value;
   if (scene.objects.empty()) {

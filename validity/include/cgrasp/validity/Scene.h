@@ -13,6 +13,12 @@
 
 namespace cgrasp {
 
+/// Defaults of the optional physical keys of CONVENTIONS.md §10.
+constexpr double kDefaultObjectHeight = 0.1;    ///< m
+constexpr double kDefaultObjectMass = 0.3;      ///< kg
+constexpr double kDefaultObjectFriction = 0.8;  ///< Coulomb coefficient
+constexpr double kDefaultTableFriction = 0.5;   ///< Coulomb coefficient
+
 /// One object's outline on the table. Coordinates are (x, z) in metres.
 struct SceneObject {
   enum class Kind { Polygon, Circle, Box };
@@ -28,6 +34,11 @@ struct SceneObject {
   double radius = 0.0;
   Eigen::Vector2d size = Eigen::Vector2d::Zero();
   double yaw = 0.0;
+  /// Physical properties (CONVENTIONS.md §10): the outline is extruded from the table up to
+  /// `height` (m); `mass` in kg; `friction` the Coulomb coefficient against the arm.
+  double height = kDefaultObjectHeight;
+  double mass = kDefaultObjectMass;
+  double friction = kDefaultObjectFriction;
 
   static SceneObject makePolygon(std::string id, std::vector<Eigen::Vector2d> vertices);
   static SceneObject makeCircle(std::string id, const Eigen::Vector2d& center, double radius);
@@ -47,6 +58,8 @@ struct Scene {
   Configuration start;
   double wrap = 1.0;
   double squeeze = 0.0;
+  /// Coulomb coefficient between the table and every object (CONVENTIONS.md §10).
+  double table_friction = kDefaultTableFriction;
   std::string target;
   std::vector<SceneObject> objects;
   /// Names the scene in messages (the file path, or a description for generated scenes).
@@ -81,9 +94,9 @@ void writeSceneFile(const std::string& path, const Scene& scene, const std::stri
 
 /// Checks everything the contract requires of a scene, whether parsed or built in code:
 /// ids unique and non-empty, target present, polygons of >= 3 vertices that are simple and
-/// of non-zero area, finite numbers, positive radii and sizes, wrap in (0, 2], squeeze in
-/// [0, smallest tube radius), start with one value per section inside the arm's limits.
-/// Throws InputError "<scene.source>: <key>: <problem>".
+/// of non-zero area, finite numbers, positive radii, sizes, heights and masses, frictions
+/// >= 0, wrap in (0, 2], squeeze in [0, smallest tube radius), start with one value per section
+/// inside the arm's limits. Throws InputError "<scene.source>: <key>: <problem>".
 void validateScene(const Scene& scene);
 
 }  // namespace cgrasp
