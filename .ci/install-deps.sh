@@ -8,6 +8,7 @@ packages=(
   libboost-system-dev libompl-dev ompl-demos libfcl-dev libccd-dev liboctomap-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev catch2 libbenchmark-dev
   python3 python3-matplotlib python3-numpy zlib1g-dev
+  libmujoco-dev libqhull-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -8,6 +8,9 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 # The command-line front end, split so each subcommand lives in its own file.
 # Every *Command.cpp registers one subcommand itself; the glob keeps a new one to one file.
 file(GLOB CGRASP_APP_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT CGRASP_HAVE_PHYSICS)
+  list(FILTER CGRASP_APP_SUPPORT EXCLUDE REGEX "/(SimulateCommand|SimulationDrawing)\\.cpp$")
+endif()
 add_executable(cgrasp ${CGRASP_APP_SUPPORT})
 target_include_directories(cgrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -22,3 +22,6 @@ foreach(module kinematics state_spaces goals validity planners benchmarks hw per
     add_subdirectory(${module})
   endif()
 endforeach()
+if(CGRASP_HAVE_PHYSICS)
+  add_subdirectory(physics)
+endif()

@@ -25,16 +25,22 @@ sections:            # base first; paper, Sec. VI, converted from cm to m
     radius: 0.045            # m, assumed (not in the paper)
     kappa_rate: 0.5          # 1/(m s), assumed: a slow open-loop pneumatic arm
     length_rate: 0.02        # m/s, assumed
+    bending_stiffness: 40    # N m^2, assumed (physics): stiffest at the base
+    mass: 0.6                # kg, assumed (physics)
   - kappa: [3.27, 3.79]
     length: [0.265, 0.44]
     radius: 0.035
     kappa_rate: 0.5
     length_rate: 0.02
+    bending_stiffness: 20
+    mass: 0.4
   - kappa: [-4.50, 8.08]
     length: [0.325, 0.535]
     radius: 0.025
     kappa_rate: 1.0
     length_rate: 0.02
+    bending_stiffness: 10
+    mass: 0.25
 )";
 
 class ArmParser : private detail::YamlReader {
@@ -79,7 +85,7 @@ class ArmParser : private detail::YamlReader {
     if (!node.IsMap()) fail(where, "expected a mapping");
     checkKeys(node, where,
               {"kappa", "length", "radius", "phi", "kappa_rate", "length_rate", "phi_rate",
-               "time_constant", "dead_time", "coupled_limits"});
+               "time_constant", "dead_time", "bending_stiffness", "mass", "coupled_limits"});
     SectionSpec spec;
     for (const char* required : {"kappa", "length", "radius"}) {
       if (!node[required]) fail(where + "." + required, "missing");
@@ -105,6 +111,8 @@ class ArmParser : private detail::YamlReader {
     };
     delay("time_constant", spec.time_constant);
     delay("dead_time", spec.dead_time);
+    rate("bending_stiffness", spec.bending_stiffness);
+    rate("mass", spec.mass);
     if (const YAML::Node poly = node["coupled_limits"]) {
       const std::string key = where + ".coupled_limits";
       if (!poly.IsSequence()) fail(key, "expected a list of [kappa, length] vertices");

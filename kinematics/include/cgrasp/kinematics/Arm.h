@@ -24,10 +24,12 @@ struct Range {
 };
 
 /// Defaults of the optional arm-file keys (docs/HARDWARE.md): a slow pneumatic section.
-constexpr double kDefaultKappaRate = 0.5;     ///< 1/(m s)
-constexpr double kDefaultLengthRate = 0.02;   ///< m/s
-constexpr double kDefaultPhiRate = 1.0;       ///< rad/s
-constexpr double kDefaultTimeConstant = 0.2;  ///< s: settles to 1 % within a second
+constexpr double kDefaultKappaRate = 0.5;          ///< 1/(m s)
+constexpr double kDefaultLengthRate = 0.02;        ///< m/s
+constexpr double kDefaultPhiRate = 1.0;            ///< rad/s
+constexpr double kDefaultTimeConstant = 0.2;       ///< s: settles to 1 % within a second
+constexpr double kDefaultBendingStiffness = 20.0;  ///< N m^2 (physics only)
+constexpr double kDefaultSectionMass = 0.5;        ///< kg (physics only)
 
 /// Limits and geometry of one section.
 struct SectionSpec {
@@ -46,6 +48,11 @@ struct SectionSpec {
   /// this time constant (s) after a pure dead time (s). Used by the simulated arms.
   double time_constant = kDefaultTimeConstant;
   double dead_time = 0.0;
+  /// Physics (docs/PHYSICS.md): the section's bending stiffness EI (N m^2), which sets how
+  /// hard its actuators hold the commanded curvature and so the grip a wrap produces,
+  /// and its mass (kg), spread evenly along it.
+  double bending_stiffness = kDefaultBendingStiffness;
+  double mass = kDefaultSectionMass;
   /// Coupled limits: a convex polygon of admissible (kappa, length) pairs, counter-
   /// clockwise. Empty means the box kappa x length. The OctArm cannot reach extreme
   /// curvature and extreme length together (paper, Sec. VI), which a box cannot express.
