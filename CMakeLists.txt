@@ -49,16 +49,9 @@ find_package(CLI11 REQUIRED)
 
 include(CgraspModule)
 
-add_subdirectory(common)
-add_subdirectory(kinematics)
-add_subdirectory(state_spaces)
-foreach(module goals validity planners benchmarks hw perception)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
-endforeach()
 # MuJoCo 2.2's exported target names /usr/include/libqhull_r/ (shared notes): with
-# libqhull-dev missing, CMake would refuse to generate, so that is checked first.
+# libqhull-dev missing CMake would refuse to generate, so include folders that do not
+# exist are dropped from the imported target.
 set(CGRASP_HAVE_PHYSICS OFF)
 if(CGRASP_WITH_PHYSICS)
   find_package(mujoco 2.2 CONFIG QUIET)
@@ -73,12 +66,22 @@ if(CGRASP_WITH_PHYSICS)
     set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES
       "${_mujoco_existing}")
     set(CGRASP_HAVE_PHYSICS ON)
-    add_subdirectory(physics)
     message(STATUS "cgrasp: physics module on (MuJoCo ${mujoco_VERSION})")
   else()
     message(STATUS "cgrasp: physics module off (libmujoco-dev not found)")
   endif()
 endif()
+
+add_subdirectory(common)
+add_subdirectory(kinematics)
+add_subdirectory(state_spaces)
+foreach(module goals validity planners hw perception)
+  add_subdirectory(${module})
+endforeach()
+if(CGRASP_HAVE_PHYSICS)
+  add_subdirectory(physics)
+endif()
+add_subdirectory(benchmarks)
 
 # Umbrella target: every module.
 get_property(CGRASP_MODULE_TARGETS GLOBAL PROPERTY CGRASP_MODULES)
