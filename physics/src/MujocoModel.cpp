@@ -32,11 +32,11 @@ std::string objectName(size_t i) {
 }
 
 /// A servo's joint attributes: armature and damping that give stiffness kp the natural
-/// period T, overdamped, whatever kp is.
+/// period T, critically damped, whatever kp is.
 std::string servoJoint(double kp, const PhysicsOptions& o) {
   std::ostringstream os;
   const double w = 2.0 * kPi / o.servo_period;
-  os << " armature=\"" << kp / (w * w) << "\" damping=\"" << kp * o.servo_period << "\"";
+  os << " armature=\"" << kp / (w * w) << "\" damping=\"" << 2.0 * kp / w << "\"";
   return os.str();
 }
 
