@@ -43,6 +43,8 @@ if(NOT TARGET ompl::ompl)
     INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
     INTERFACE_LINK_LIBRARIES "${OMPL_LIBRARIES}")
 endif()
+# Reentrant Qhull (libqhull_r) for the grasp wrench hulls (goals/ForceClosure).
+find_package(Qhull CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
@@ -51,7 +53,7 @@ include(CgraspModule)
 add_subdirectory(common)
 add_subdirectory(kinematics)
 add_subdirectory(state_spaces)
-foreach(module goals validity planners benchmarks hw perception)
+foreach(module validity goals planners benchmarks hw perception)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

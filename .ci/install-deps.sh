@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git clang-format
   libeigen3-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev
   libboost-system-dev libompl-dev ompl-demos libfcl-dev libccd-dev liboctomap-dev
-  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev catch2 libbenchmark-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev catch2 libbenchmark-dev libqhull-dev
   python3 python3-matplotlib python3-numpy zlib1g-dev
 )
 missing=()

@@ -3,4 +3,6 @@ cgrasp_add_module(goals
           src/TangentCaseSolution.cpp src/TangentCellBounds.cpp src/TangentCasePolish.cpp
           src/TangentFamily.cpp src/TangentCases.cpp src/BaseArc.cpp src/OnCircleFamily.cpp
           src/OnCircleCases.cpp src/PairFamily.cpp src/GraspCases.cpp src/GraspGoal.cpp
-  PUBLIC_DEPS cgrasp::kinematics cgrasp::state_spaces ompl::ompl)
+          src/GraspContacts.cpp src/ForceClosure.cpp
+  PUBLIC_DEPS cgrasp::kinematics cgrasp::scene cgrasp::state_spaces ompl::ompl
+  PRIVATE_DEPS Qhull::qhull_r)
