@@ -1,5 +1,6 @@
 #include "cgrasp/goals/GraspGoal.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "cgrasp/common/InputError.h"
@@ -34,7 +35,7 @@ GraspGoal::GraspGoal(const ob::SpaceInformationPtr& si, const std::vector<GraspS
       size_t kept = 0;
       for (const auto& g : report.families[i]->enumerate(static_cast<int>(share), seed)) {
         if (options.admit && !options.admit(g)) continue;
-        entries_.push_back({g, feasible[e].first});
+        entries_.push_back({g, feasible[e].first, {}});
         ++kept;
       }
       // Where the filter rejected some of the spread, uniform samples of the family top
@@ -45,12 +46,29 @@ GraspGoal::GraspGoal(const ob::SpaceInformationPtr& si, const std::vector<GraspS
       GraspConfiguration g;
       for (size_t draw = 0; kept < share && draw < (share - kept) * options.oversample; ++draw) {
         if (!report.families[i]->sample(rng, &g) || !options.admit(g)) continue;
-        entries_.push_back({g, feasible[e].first});
+        entries_.push_back({g, feasible[e].first, {}});
         ++kept;
       }
     }
   }
   if (entries_.empty()) throw InputError("GraspGoal: no grasping configuration is admitted");
+  admitted_ = entries_.size();
+  if (options.rate) {
+    for (auto& entry : entries_) {
+      entry.rating = options.rate(entry.grasp);
+      if (entry.rating.force_closure) ++force_closure_;
+    }
+  }
+  // The preference comes after `admit`: a force-closure grasp that collides is no use,
+  // and when none is free the goal falls back to every free grasp.
+  if (options.prefer_force_closure && force_closure_ > 0) {
+    entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
+                                  [](const Entry& e) { return !e.rating.force_closure; }),
+                   entries_.end());
+    std::stable_sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) {
+      return a.rating.quality > b.rating.quality;
+    });
+  }
   for (const auto& entry : entries_) {
     ob::State* st = si->allocState();
     space->setConfiguration(st, entry.grasp.q);

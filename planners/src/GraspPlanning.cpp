@@ -103,6 +103,8 @@ PlanResult planGrasp(GraspProblem& problem, const PlanRequest& request) {
   }
   result.grasp_case = entry.grasp.grasp_case;
   result.circles = problem.graspSets()[static_cast<size_t>(entry.set_index)].circles;
+  result.force_closure = entry.rating.force_closure;
+  result.quality = entry.rating.quality;
   result.length = path.length();
   result.status = PlanStatus::Exact;
   return result;

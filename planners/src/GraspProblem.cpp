@@ -96,6 +96,15 @@ GraspProblem::GraspProblem(Scene scene, const GraspProblemOptions& options)
   const CollisionCheckerPtr checker = checker_;
   goal_options.admit = [checker](const GraspConfiguration& g) { return checker->isValid(g.q); };
   goal_options.oversample = options.candidates_per_family;
+  // Rated against the target as the scene gives it (outline, friction, squeeze); only
+  // the admitted configurations are rated, a few dozen, so set-up stays cheap.
+  ForceClosureOptions rating = options.force_closure;
+  rating.epsilon_only_if_needed = true;  // the goal needs the verdict and the quality only
+  goal_options.rate = [arm, target, squeeze = scene_.squeeze,
+                       fc = rating](const GraspConfiguration& g) {
+    const GraspQuality quality = evaluateGrasp(arm, g.q, target, squeeze, fc);
+    return GraspRating{quality.force_closure, quality.quality};
+  };
   std::ostringstream why;
   if (!start_valid_) {
     Evaluation e;

@@ -202,3 +202,55 @@ TEST_CASE("an admission filter keeps only accepted grasps, spread over the cases
   none.admit = [](const GraspConfiguration&) { return false; };
   CHECK_THROWS_AS(GraspGoal(si, {set}, none), InputError);
 }
+
+TEST_CASE("GraspGoal: prefers force-closure grasps, best first, and falls back") {
+  const Arm arm = loadArm("octarm");
+  auto space = std::make_shared<ContinuumStateSpace>(arm);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([](const ob::State*) { return true; });
+  si->setup();
+  const GraspSet set = freeSpaceProblem(arm);
+  GraspGoal::Options plain;
+  plain.count = 32;
+  const GraspGoal reference(si, {set}, plain);
+  const size_t n = reference.entries().size();
+  REQUIRE(n >= 4);
+  std::vector<double> s3;
+  for (const auto& e : reference.entries()) s3.push_back(e.grasp.q.length[2]);
+  std::sort(s3.begin(), s3.end());
+  const double median = s3[n / 2];
+  // A made-up rating: force closure above the median length, quality the length itself.
+  GraspGoal::Options rated = plain;
+  rated.rate = [median](const GraspConfiguration& g) {
+    const bool fc = g.q.length[2] > median;
+    return GraspRating{fc, fc ? g.q.length[2] : 0.0};
+  };
+  const GraspGoal preferred(si, {set}, rated);
+  CHECK(preferred.admittedCount() == n);
+  REQUIRE(preferred.forceClosureCount() > 0);
+  CHECK(preferred.entries().size() == preferred.forceClosureCount());
+  CHECK(preferred.maxSampleCount() == preferred.entries().size());
+  for (size_t i = 0; i < preferred.entries().size(); ++i) {
+    CHECK(preferred.entries()[i].rating.force_closure);
+    CHECK(preferred.entries()[i].grasp.q.length[2] > median);
+    if (i > 0)
+      CHECK(preferred.entries()[i - 1].rating.quality >= preferred.entries()[i].rating.quality);
+  }
+  // sampleGoal's round-robin starts with the best.
+  ob::ScopedState<> st(space);
+  preferred.sampleGoal(st.get());
+  CHECK(si->distance(st.get(), preferred.goalState(0)) == 0.0);
+
+  GraspGoal::Options off = rated;
+  off.prefer_force_closure = false;
+  const GraspGoal all(si, {set}, off);
+  CHECK(all.entries().size() == n);
+  CHECK(all.forceClosureCount() == preferred.forceClosureCount());
+
+  // None force closure: every admitted grasp is kept.
+  GraspGoal::Options never = plain;
+  never.rate = [](const GraspConfiguration&) { return GraspRating{}; };
+  const GraspGoal fallback(si, {set}, never);
+  CHECK(fallback.entries().size() == n);
+  CHECK(fallback.forceClosureCount() == 0);
+}

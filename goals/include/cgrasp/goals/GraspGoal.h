@@ -11,6 +11,11 @@
 /// true number of stored configurations: BIT* pulls them all at set-up and informed
 /// samplers allocate that many states. sampleGoal walks the stored set round-robin with
 /// an atomic index, so PRM's goal thread and parallel planners may call it concurrently.
+///
+/// With a `rate` function (e.g. force closure and quality, ForceClosure.h) every admitted
+/// configuration is rated, and with `prefer_force_closure` the goal keeps only the
+/// force-closure ones, best quality first (so the round-robin starts with the best), when
+/// there is any; otherwise it keeps them all (CONVENTIONS.md §10).
 #pragma once
 
 #include <ompl/base/SpaceInformation.h>
@@ -24,6 +29,12 @@
 #include "cgrasp/goals/GraspCases.h"
 
 namespace cgrasp {
+
+/// How good a grasp is for lifting: force closure and its quality (> 0 only then).
+struct GraspRating {
+  bool force_closure = false;
+  double quality = 0.0;
+};
 
 class GraspGoal : public ompl::base::GoalSampleableRegion {
  public:
@@ -39,12 +50,19 @@ class GraspGoal : public ompl::base::GoalSampleableRegion {
     /// With `admit`: a family whose spread-out configurations are partly rejected is
     /// topped up with uniform samples, at most `oversample` draws per missing one.
     unsigned int oversample = 8;
+    /// Rates each admitted configuration (empty: every rating is the default, not force
+    /// closure). Called once per stored configuration, at construction.
+    std::function<GraspRating(const GraspConfiguration&)> rate;
+    /// With `rate`: when some admitted configuration is force closure, keep only those,
+    /// highest quality first; otherwise keep all. False keeps all in the order found.
+    bool prefer_force_closure = true;
   };
 
   /// One stored goal: the grasping configuration and which grasp set it came from.
   struct Entry {
     GraspConfiguration grasp;
     int set_index = 0;
+    GraspRating rating;
   };
 
   /// The space information's state space must be a ContinuumStateSpace of the arm the
@@ -69,11 +87,17 @@ class GraspGoal : public ompl::base::GoalSampleableRegion {
   /// The grasp case of the nearest stored goal when `st` satisfies the goal, else 0.
   int caseOf(const ompl::base::State* st) const;
   const std::vector<Entry>& entries() const { return entries_; }
+  /// How many configurations were admitted before the force-closure preference, and how
+  /// many of them are force closure.
+  std::size_t admittedCount() const { return admitted_; }
+  std::size_t forceClosureCount() const { return force_closure_; }
   const ompl::base::State* goalState(std::size_t i) const { return states_[i]; }
 
  private:
   std::vector<Entry> entries_;
   std::vector<ompl::base::State*> states_;
+  std::size_t admitted_ = 0;
+  std::size_t force_closure_ = 0;
   mutable std::atomic<unsigned int> next_{0};
 };
 

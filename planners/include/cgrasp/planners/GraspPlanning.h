@@ -48,6 +48,10 @@ struct PlanResult {
   int grasp_case = 0;
   /// The object circles of the grasp reached (one, or cir1 and cir2).
   std::vector<ObjectCircle> circles;
+  /// The grasp reached, rated against the target (ForceClosure.h; quality 0 unless
+  /// force closure).
+  bool force_closure = false;
+  double quality = 0.0;
   double length = 0.0;  ///< path length in the state space's metric
   /// Where the planner itself started and ended, before the ends were snapped to the
   /// scene's start and the stored grasping configuration; `path` is what was verified.

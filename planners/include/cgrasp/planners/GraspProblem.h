@@ -3,6 +3,9 @@
 /// (Secs. II-V): the target's object circles, grown to the arm's surface; every
 /// grasping configuration on them; those that the scene leaves free as the goal; the
 /// continuum state space, a collision checker and the certified motion validator.
+/// The goal rates every free grasp against the target (force closure and quality,
+/// ForceClosure.h, with the target's friction and the scene's squeeze) and by default
+/// prefers the force-closure ones (GraspGoal::Options::prefer_force_closure).
 ///
 /// Everything it builds is plain OMPL: take the SimpleSetup and use any planner, or take
 /// the state space, validity checker, motion validator or goal into your own set-up.
@@ -14,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "cgrasp/goals/ForceClosure.h"
 #include "cgrasp/goals/GraspCases.h"
 #include "cgrasp/goals/GraspGoal.h"
 #include "cgrasp/goals/TangentPairs.h"
@@ -35,7 +39,10 @@ struct GraspProblemOptions {
   CheckerKind checker = CheckerKind::Exact;
   double capsule_excess = 1e-3;  ///< FCL capsules' largest excess over the tube, m
   GraspOptions grasp;            ///< wrap is taken from the scene
-  GraspGoal::Options goal;       ///< how many goal configurations, seed, threshold
+  /// How many goal configurations, seed, threshold, and prefer_force_closure (the
+  /// goal's `admit` and `rate` are set by GraspProblem).
+  GraspGoal::Options goal;
+  ForceClosureOptions force_closure;  ///< how grasps are rated
   /// Uniform draws per rejected goal configuration when topping up a family whose
   /// spread-out configurations collide (GraspGoal::Options::oversample).
   unsigned int candidates_per_family = 16;
