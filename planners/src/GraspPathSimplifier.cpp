@@ -112,9 +112,19 @@ SimplifyReport simplifyGraspPath(og::PathGeometric& path, const ob::GoalSampleab
   if (goal != nullptr) report.retargeted = retarget(path, *goal, options.retarget_goals);
   pullWaypoints(path, options.pull_rounds);
   if (path.getStateCount() > 2 && options.shortcut_attempts > 0) {
+    // OMPL's shortcut makes waypoints of states inside valid motions, and the certified
+    // validator forgives a press into the target between the states it checks: such a
+    // waypoint may be strictly invalid (a deep wrap's pre-grasp, 0.35 mm into the target,
+    // was one). Keep the shortcut only when every waypoint it leaves is valid.
+    const og::PathGeometric before(path);
     og::PathSimplifier simplifier(path.getSpaceInformation());
     simplifier.shortcutPath(path, options.shortcut_attempts);
     reduceGreedily(path);
+    const ob::SpaceInformationPtr& si = path.getSpaceInformation();
+    const auto& states = path.getStates();
+    if (!std::all_of(states.begin(), states.end(),
+                     [&si](const ob::State* st) { return si->isValid(st); }))
+      path = before;
   }
   report.length_after = path.length();
   return report;
