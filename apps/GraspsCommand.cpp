@@ -7,6 +7,7 @@
 #include "ArmDrawing.h"
 #include "CliSupport.h"
 #include "cgrasp/common/InputError.h"
+#include "cgrasp/goals/ForceClosure.h"
 #include "cgrasp/goals/GraspCases.h"
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
@@ -19,6 +20,8 @@ struct GraspsOptions {
   std::vector<double> circles;  // 3 values per --circle
   std::vector<double> polygon;  // x z pairs
   double wrap = 1.0;
+  double friction = kDefaultObjectFriction;
+  double squeeze = 0.0;
   int per_case = 8;
   int grid = GraspOptions{}.family_grid;
   std::string svg;
@@ -28,13 +31,14 @@ struct GraspsOptions {
 struct CaseOutput {
   const CaseReport* report;
   std::vector<GraspConfiguration> configurations;
+  std::vector<GraspQuality> ratings;  // one per configuration
 };
 
 nlohmann::json circleJson(const ObjectCircle& c) {
   return {{"center", toJson(c.center)}, {"radius", c.radius}};
 }
 
-nlohmann::json configurationJson(const GraspConfiguration& g) {
+nlohmann::json configurationJson(const GraspConfiguration& g, const GraspQuality& quality) {
   nlohmann::json kappa = nlohmann::json::array(), length = nlohmann::json::array();
   for (int i = 0; i < g.q.sections(); ++i) {
     kappa.push_back(g.q.kappa[i]);
@@ -50,6 +54,8 @@ nlohmann::json configurationJson(const GraspConfiguration& g) {
                       {"tangent_points", tangents},
                       {"wrap_direction", g.wrap_direction > 0 ? "counter-clockwise" : "clockwise"}};
   if (g.pair >= 0) j["pair"] = g.pair;
+  j["force_closure"] = quality.force_closure;
+  j["quality"] = quality.quality;
   return j;
 }
 
@@ -182,6 +188,9 @@ int runGrasps(const GraspsOptions& o) {
   }
   if (o.circles.size() > 6) throw InputError("--circle: at most two circles (cir1 then cir2)");
   if (o.per_case < 1) throw InputError("--per-case: must be at least 1");
+  requireFinite({o.friction, o.squeeze}, "--friction/--squeeze");
+  if (o.friction < 0.0) throw InputError("--friction: must be >= 0");
+  if (o.squeeze < 0.0) throw InputError("--squeeze: must be >= 0");
   const Arm arm = loadArm(o.arm);
   GraspOptions options;
   options.wrap = o.wrap;
@@ -199,9 +208,19 @@ int runGrasps(const GraspsOptions& o) {
     }
     set = c.size() == 1 ? solveGrasps(arm, c[0], options) : solveGrasps(arm, c[0], c[1], options);
   }
+  // The object the grasps are judged against: the polygon, or the disc of the smallest
+  // circle given (the object lies inside every object circle, and cir2 lies inside cir1).
+  SceneObject object;
+  if (!polygon.empty()) {
+    object = SceneObject::makePolygon("polygon", polygon);
+  } else {
+    const ObjectCircle& c = set.circles.back();
+    object = SceneObject::makeCircle("circle", c.center, c.radius);
+  }
+  object.friction = o.friction;
   std::vector<CaseOutput> cases;
   for (const auto& report : set.cases) {
-    CaseOutput out{&report, {}};
+    CaseOutput out{&report, {}, {}};
     for (const auto& f : report.families) {
       // Families of cases 1-4 are listed K at a time; cases 5-10 are finite circle
       // solutions, each listed once (its free wrap lengths at their middle).
@@ -211,6 +230,8 @@ int runGrasps(const GraspsOptions& o) {
         out.configurations.push_back(f->representative());
       }
     }
+    for (const auto& g : out.configurations)
+      out.ratings.push_back(evaluateGrasp(arm, g.q, object, o.squeeze));
     cases.push_back(std::move(out));
   }
   if (!o.svg.empty()) drawFigure(o.svg, arm, set, pairs, polygon, cases);
@@ -220,15 +241,16 @@ int runGrasps(const GraspsOptions& o) {
   nlohmann::json case_list = nlohmann::json::array();
   for (const auto& c : cases) {
     nlohmann::json configurations = nlohmann::json::array();
-    for (const auto& g : c.configurations) configurations.push_back(configurationJson(g));
+    for (size_t k = 0; k < c.configurations.size(); ++k)
+      configurations.push_back(configurationJson(c.configurations[k], c.ratings[k]));
     nlohmann::json j = {{"case", c.report->grasp_case},
                         {"feasible", c.report->feasible},
                         {"configurations", configurations}};
     if (!c.report->feasible) j["reason"] = c.report->reason;
     case_list.push_back(j);
   }
-  nlohmann::json out = {
-      {"arm", arm.name()}, {"wrap", o.wrap}, {"circles", circles}, {"cases", case_list}};
+  nlohmann::json out = {{"arm", arm.name()},    {"wrap", o.wrap},     {"friction", o.friction},
+                        {"squeeze", o.squeeze}, {"circles", circles}, {"cases", case_list}};
   if (!polygon.empty()) {
     nlohmann::json poly = nlohmann::json::array(), pair_list = nlohmann::json::array();
     for (const auto& p : polygon) poly.push_back(toJson(p));
@@ -246,9 +268,17 @@ int runGrasps(const GraspsOptions& o) {
     printJson(out);
   } else {
     for (const auto& c : cases) {
+      size_t closure = 0;
+      double best = 0.0;
+      for (const auto& q : c.ratings) {
+        closure += q.force_closure ? 1 : 0;
+        best = std::max(best, q.quality);
+      }
       std::cout << "case " << c.report->grasp_case << ": "
                 << (c.report->feasible
-                        ? "feasible, " + std::to_string(c.configurations.size()) + " listed"
+                        ? "feasible, " + std::to_string(c.configurations.size()) + " listed, " +
+                              std::to_string(closure) + " force closure" +
+                              (closure ? " (best quality " + std::to_string(best) + ")" : "")
                         : "infeasible: " + c.report->reason)
                 << '\n';
     }
@@ -271,6 +301,12 @@ void addGraspsCommand(CLI::App& app, int* result) {
                   "on its tangent pairs")
       ->excludes(circle);
   cmd->add_option("--wrap", o->wrap, "Wrap coefficient a in (0, 2]")->capture_default_str();
+  cmd->add_option("--friction", o->friction,
+                  "Coulomb friction of the object, for force closure and quality")
+      ->capture_default_str();
+  cmd->add_option("--squeeze", o->squeeze,
+                  "How far (m) the tube may press into the object (checked, not solved for)")
+      ->capture_default_str();
   cmd->add_option("--per-case", o->per_case, "Configurations listed per family (cases 1-4)")
       ->capture_default_str();
   cmd->add_option("--grid", o->grid,

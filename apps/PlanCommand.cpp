@@ -26,6 +26,7 @@ struct PlanOptions {
   std::string checker = "exact";
   std::string svg;
   bool no_simplify = false;
+  bool any_grasp = false;
   bool json = false;
 };
 
@@ -52,6 +53,7 @@ int runPlan(const PlanOptions& o) {
     options.checker = CheckerKind::Fcl;
   else if (o.checker != "exact")
     throw InputError("--checker: expected exact or fcl, got '" + o.checker + "'");
+  options.goal.prefer_force_closure = !o.any_grasp;
   GraspProblem problem(std::move(scene), options);
   PlanRequest request;
   request.planner = o.planner;
@@ -74,6 +76,13 @@ int runPlan(const PlanOptions& o) {
                     {"verification", result.timings.verification}};
   nlohmann::json free_cases = problem.freeCases();
   out["free_grasp_cases"] = free_cases;
+  if (problem.goal()) {
+    // How many free goal grasps there were and how many of them are force closure (the
+    // goal aims at those only, unless --any-grasp or there are none).
+    out["goal_grasps"] = {{"free", problem.goal()->admittedCount()},
+                          {"force_closure", problem.goal()->forceClosureCount()},
+                          {"prefer_force_closure", !o.any_grasp}};
+  }
   if (result.status == PlanStatus::Exact) {
     nlohmann::json circles = nlohmann::json::array();
     for (const auto& c : result.circles) {
@@ -82,6 +91,8 @@ int runPlan(const PlanOptions& o) {
     nlohmann::json grasp = configurationJson(result.path.back());
     grasp["case"] = result.grasp_case;
     grasp["circles"] = circles;
+    grasp["force_closure"] = result.force_closure;
+    grasp["quality"] = result.quality;
     out["grasp"] = grasp;
     nlohmann::json path = nlohmann::json::array();
     for (const auto& q : result.path) path.push_back(configurationJson(q));
@@ -100,7 +111,11 @@ int runPlan(const PlanOptions& o) {
   } else if (result.status == PlanStatus::Exact) {
     std::cout << "exact path with " << result.path.size() << " waypoints to a case-"
               << result.grasp_case << " grasp of '" << problem.scene().target << "' in "
-              << total * 1e3 << " ms (" << result.planner << ")\n";
+              << total * 1e3 << " ms (" << result.planner << ")\n"
+              << "grasp: "
+              << (result.force_closure ? "force closure, quality " + std::to_string(result.quality)
+                                       : std::string("not force closure"))
+              << '\n';
     if (!o.svg.empty()) std::cout << "wrote " << o.svg << '\n';
   } else {
     std::cout << toString(result.status) << ": " << result.reason << '\n';
@@ -122,6 +137,9 @@ void addPlanCommand(CLI::App& app, int* result) {
       ->capture_default_str();
   plan->add_option("--svg", o->svg, "Draw the scene, grasp circles and path snapshots");
   plan->add_flag("--no-simplify", o->no_simplify, "Keep the planner's raw path");
+  plan->add_flag("--any-grasp", o->any_grasp,
+                 "Aim at every free grasp alike (default: prefer force-closure grasps, "
+                 "highest quality first, and fall back to the others when none is free)");
   plan->add_flag("--json", o->json, "Print JSON");
   bind(plan, result, [o]() { return runPlan(*o); });
 }
