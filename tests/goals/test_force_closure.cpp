@@ -193,3 +193,23 @@ TEST_CASE("force closure: a one-sided wrap is not closure, whatever the friction
   CHECK_FALSE(q123.force_closure);
   CHECK(q123.quality == 0.0);
 }
+
+TEST_CASE("force closure: frictionless closure in the plane still cannot lift") {
+  // A square of half side a: two pushes on the right side off its middle (torques +-d)
+  // and one on the middle of each other side. The normals alone close it in the plane...
+  const V o(0.0, 0.5);
+  const double a = 0.05, d = 0.03;
+  const std::vector<GraspContact> contacts = {{o + V(a, d), V(-1, 0), 0, 0.0},
+                                              {o + V(a, -d), V(-1, 0), 0, 0.0},
+                                              {o + V(-a, 0), V(1, 0), 0, 0.0},
+                                              {o + V(0, a), V(0, -1), 0, 0.0},
+                                              {o + V(0, -a), V(0, 1), 0, 0.0}};
+  const ObjectFrame frame{o, a * std::sqrt(2.0)};
+  const GraspQuality frictionless = evaluateContacts(contacts, 0.0, frame);
+  CHECK(frictionless.epsilon > 0.0);
+  CHECK(frictionless.enclosure);
+  // ...but only friction carries the weight.
+  CHECK_FALSE(frictionless.force_closure);
+  CHECK(frictionless.quality == 0.0);
+  CHECK(evaluateContacts(contacts, 0.2, frame).force_closure);
+}

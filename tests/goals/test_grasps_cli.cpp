@@ -83,3 +83,39 @@ TEST_CASE("cgrasp grasps: exit codes") {
   CHECK(jb["cases"].size() == 10);
   CHECK(jb["cases"][1]["feasible"] == true);
 }
+
+TEST_CASE("cgrasp grasps: every configuration carries force_closure and quality") {
+  // A cylinder of radius 0.11 wrapped 1.2 pi (object circle grown by section 3's tube):
+  // judged against the disc of the circle given, with the friction given.
+  const std::string circle = "--circle -0.2 0.5 0.135 --wrap 1.2 --per-case 3 --json";
+  const Run rough = run(circle);
+  REQUIRE(rough.code == 0);
+  const auto j = nlohmann::json::parse(rough.out);
+  CHECK(j["friction"] == 0.8);
+  int closure = 0;
+  for (const auto& c : j["cases"]) {
+    for (const auto& q : c["configurations"]) {
+      REQUIRE(q["force_closure"].is_boolean());
+      REQUIRE(q["quality"].is_number());
+      if (q["force_closure"]) {
+        ++closure;
+        CHECK(q["quality"].get<double>() > 0.0);
+      } else {
+        CHECK(q["quality"].get<double>() == 0.0);
+      }
+    }
+  }
+  CHECK(closure > 0);
+  // Without friction nothing can be lifted: no configuration is force closure.
+  const auto smooth = nlohmann::json::parse(run(circle + " --friction 0").out);
+  for (const auto& c : smooth["cases"]) {
+    for (const auto& q : c["configurations"]) {
+      CHECK_FALSE(q["force_closure"].get<bool>());
+      CHECK(q["quality"].get<double>() == 0.0);
+    }
+  }
+  CHECK(run(circle + " --friction -1").code == 2);
+  // The human-readable listing counts them.
+  const Run text = run("--circle -0.2 0.5 0.135 --wrap 1.2 --per-case 3");
+  CHECK(text.out.find("force closure") != std::string::npos);
+}
