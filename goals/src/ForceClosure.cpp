@@ -126,8 +126,9 @@ GraspQuality evaluateContacts(std::vector<GraspContact> contacts, double mu,
 
 GraspQuality evaluateGrasp(const Arm& arm, const Configuration& q, const SceneObject& target,
                            double squeeze, const ForceClosureOptions& options) {
-  GraspQuality g = evaluateContacts(graspContacts(arm, q, target, options.contacts),
-                                    target.friction, objectFrame(target), options);
+  const ObjectFrame frame = objectFrame(target);
+  GraspQuality g = evaluateContacts(graspContacts(arm, q, target, frame, options.contacts),
+                                    target.friction, frame, options);
   g.within_squeeze = g.max_depth <= squeeze + options.contacts.contact_tolerance;
   return g;
 }

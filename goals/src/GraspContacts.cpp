@@ -15,7 +15,7 @@ namespace {
 struct Outline {
   bool circle = false;
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
-  double radius = 0.0;
+  double radius = 0.0;                    // a polygon's: its minimum enclosing circle
   std::vector<Eigen::Vector2d> vertices;  // counter-clockwise
 };
 
@@ -61,7 +61,8 @@ Nearest nearest(const Outline& o, const Eigen::Vector2d& p) {
     }
   }
   const double distance = std::sqrt(best);
-  const bool inside = insidePolygon(v, p);
+  // Outside the enclosing circle is outside the outline: no crossing count needed.
+  const bool inside = (p - o.center).squaredNorm() < o.radius * o.radius && insidePolygon(v, p);
   Eigen::Vector2d normal;
   if (!inside && distance > 1e-12) {
     normal = (point - p) / distance;  // a vertex against the round tube: the tube's normal
@@ -117,17 +118,21 @@ ObjectFrame objectFrame(const SceneObject& target) {
 
 std::vector<GraspContact> graspContacts(const Arm& arm, const Configuration& q,
                                         const SceneObject& target, const ContactOptions& options) {
+  return graspContacts(arm, q, target, objectFrame(target), options);
+}
+
+std::vector<GraspContact> graspContacts(const Arm& arm, const Configuration& q,
+                                        const SceneObject& target, const ObjectFrame& frame,
+                                        const ContactOptions& options) {
   Outline outline;
-  ObjectFrame frame;
   if (target.kind == SceneObject::Kind::Circle) {
     outline.circle = true;
     outline.center = target.center;
     outline.radius = target.radius;
-    frame = {target.center, target.radius};
   } else {
     outline.vertices = target.outline();
-    const ObjectCircle c = minimumEnclosingCircle(outline.vertices);
-    frame = {c.center, c.radius};
+    outline.center = frame.reference;  // the enclosing circle, for the inside test
+    outline.radius = frame.radius;
   }
   const int n = q.sections();
   std::vector<PlanarPose> tips(static_cast<size_t>(n) + 1);
@@ -141,28 +146,28 @@ std::vector<GraspContact> graspContacts(const Arm& arm, const Configuration& q,
     // Samples farther than this from the enclosing circle's centre cannot touch.
     const double reach = frame.radius + r + options.contact_tolerance;
     const int steps = std::max(1, static_cast<int>(std::ceil(s / spacing)));
+    const double h = s / steps;
+    // Equal steps along a constant-curvature arc: each chord is the previous one turned
+    // by kappa h (exact for every kappa, no trigonometry per sample); the last sample is
+    // the exact tip.
     const PlanarPose& base = tips[static_cast<size_t>(i)];
+    Eigen::Vector2d chord = h * sinc(0.5 * kappa * h) * tangentAt(base.heading + 0.5 * kappa * h);
+    const double c = std::cos(kappa * h), sn = std::sin(kappa * h);
+    Eigen::Vector2d p = base.point;
     arc.clear();
-    // Most of the arm is far from the target: a block of samples whose middle is farther
-    // than `reach` plus half the block's arc length cannot touch (no point of an arc is
-    // farther from its middle than half its length), so it is skipped whole.
-    constexpr int kBlock = 16;
+    // Most of the arm is far from the target: no point of the next block of samples is
+    // farther from this one than the block's arc length, so a block that far beyond
+    // `reach` is skipped whole.
+    constexpr int kBlock = 8;
     int skip_until = -1;
     for (int k = 0; k <= steps; ++k) {
+      if (k == steps) p = tips[static_cast<size_t>(i) + 1].point;
       if (k % kBlock == 0) {
         const int last = std::min(steps, k + kBlock - 1);
-        const double half = 0.5 * s * (last - k) / steps;
-        const Eigen::Vector2d mid = advance(base, kappa, 0.5 * s * (k + last) / steps).point;
-        if ((mid - frame.reference).norm() > reach + half) skip_until = last;
+        if ((p - frame.reference).norm() > reach + (last - k) * h) skip_until = last;
       }
-      if (k <= skip_until) {
-        thinArc(arc, options, &contacts);
-        arc.clear();
-        continue;
-      }
-      const Eigen::Vector2d p = advance(base, kappa, s * k / steps).point;
       bool touching = false;
-      if ((p - frame.reference).squaredNorm() <= reach * reach) {
+      if (k > skip_until && (p - frame.reference).squaredNorm() <= reach * reach) {
         const Nearest near = nearest(outline, p);
         const double depth = r - near.signed_distance;
         if (depth >= -options.contact_tolerance) {
@@ -174,6 +179,8 @@ std::vector<GraspContact> graspContacts(const Arm& arm, const Configuration& q,
         thinArc(arc, options, &contacts);
         arc.clear();
       }
+      p += chord;
+      chord = Eigen::Vector2d(c * chord.x() - sn * chord.y(), sn * chord.x() + c * chord.y());
     }
   }
   return contacts;

@@ -62,5 +62,9 @@ ObjectFrame objectFrame(const SceneObject& target);
 std::vector<GraspContact> graspContacts(const Arm& arm, const Configuration& q,
                                         const SceneObject& target,
                                         const ContactOptions& options = {});
+/// The same with the target's frame (objectFrame) already known.
+std::vector<GraspContact> graspContacts(const Arm& arm, const Configuration& q,
+                                        const SceneObject& target, const ObjectFrame& frame,
+                                        const ContactOptions& options = {});
 
 }  // namespace cgrasp
