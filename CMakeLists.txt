@@ -44,6 +44,8 @@ if(NOT TARGET ompl::ompl)
     INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
     INTERFACE_LINK_LIBRARIES "${OMPL_LIBRARIES}")
 endif()
+# Reentrant Qhull (libqhull_r) for the grasp wrench hulls (goals/ForceClosure).
+find_package(Qhull CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
@@ -75,7 +77,7 @@ endif()
 add_subdirectory(common)
 add_subdirectory(kinematics)
 add_subdirectory(state_spaces)
-foreach(module goals validity planners hw perception)
+foreach(module validity goals planners hw perception)
   add_subdirectory(${module})
 endforeach()
 if(CGRASP_HAVE_PHYSICS)
