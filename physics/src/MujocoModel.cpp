@@ -63,9 +63,10 @@ Eigen::Vector2d centroid(const std::vector<Eigen::Vector2d>& p) {
 }
 
 void objectXml(std::ostringstream& body, std::ostringstream& assets, const SceneObject& o,
-               size_t index) {
+               size_t index, const PhysicsOptions& options) {
   const std::string name = objectName(index);
-  const std::string contact = "\" contype=\"1\" conaffinity=\"3\" condim=\"3\" priority=\"1\"";
+  const std::string contact = "\" contype=\"1\" conaffinity=\"3\" condim=\"3\" priority=\"1\" solref=\"" +
+                              std::to_string(options.contact_time_constant) + " 1\"";
   std::ostringstream friction;
   friction << " friction=\"" << o.friction << " 0.005 0.0001\"";
   const double half_h = 0.5 * o.height;
@@ -127,6 +128,10 @@ void validatePhysicsOptions(const PhysicsOptions& o) {
   positive(o.impratio, "impratio");
   if (!(o.arm_friction >= 0.0)) throw InputError("arm friction: must not be negative");
   if (o.noslip_iterations < 0) throw InputError("noslip iterations: must not be negative");
+  positive(o.contact_time_constant, "contact time constant");
+  if (o.contact_time_constant < 2.0 * o.timestep) {
+    throw InputError("contact time constant: must be at least 2 time steps");
+  }
   if (o.servo_period < 4.0 * o.timestep) {
     throw InputError("servo period: must be at least 4 time steps for a stable servo");
   }
@@ -190,7 +195,7 @@ std::string mujocoSceneXml(const Scene& scene, const std::vector<double>& link_l
   }
   tree << "    </body>\n";
   for (size_t i = 0; i < scene.objects.size(); ++i) {
-    objectXml(objects, assets, scene.objects[i], i);
+    objectXml(objects, assets, scene.objects[i], i, o);
   }
 
   xml << "<mujoco model=\"cgrasp\">\n"
@@ -204,7 +209,8 @@ std::string mujocoSceneXml(const Scene& scene, const std::vector<double>& link_l
       << "  <worldbody>\n"
       << "    <geom name=\"table\" type=\"plane\" size=\"4 4 0.1\" friction=\""
       << scene.table_friction
-      << " 0.005 0.0001\" contype=\"1\" conaffinity=\"1\" condim=\"3\" priority=\"2\"/>\n"
+      << " 0.005 0.0001\" contype=\"1\" conaffinity=\"1\" condim=\"3\" priority=\"2\" solref=\""
+      << o.contact_time_constant << " 1\"/>\n"
       << tree.str() << objects.str() << "  </worldbody>\n"
       << "  <actuator>\n"
       << actuators.str() << "  </actuator>\n"

@@ -47,9 +47,10 @@ TEST_CASE("cgrasp plan: prefers a force-closure grasp, and --any-grasp turns tha
 }
 
 TEST_CASE("cgrasp plan: without a force-closure grasp it falls back to the others") {
-  // The paper's operation 1 wraps its foam box a quarter turn: no grasp encloses it.
+  // The paper's operation 2 wraps its foam box a quarter turn without squeeze: no grasp
+  // encloses it.
   const auto j = plan("--scene " + std::string(CGRASP_SOURCE_DIR) +
-                      "/data/scenes/op1_grasp_lift.yaml --seed 1");
+                      "/data/scenes/op2_avoid_two.yaml --seed 1");
   CHECK(j["status"] == "exact");
   CHECK(j["goal_grasps"]["force_closure"] == 0);
   CHECK(j["grasp"]["force_closure"] == false);

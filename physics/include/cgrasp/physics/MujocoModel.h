@@ -36,6 +36,10 @@ struct PhysicsOptions {
   double arm_friction = 0.0;      ///< the arm's own coefficient (the object's rules, §10)
   int noslip_iterations = 10;     ///< MuJoCo's no-slip solver passes
   double impratio = 10.0;         ///< ratio of frictional to normal constraint impedance
+  /// s: MuJoCo's contact time constant (solref) of objects and table, MuJoCo's default
+  /// (at least two time steps). 10 ms sank less under strong grips but changed no
+  /// verdict of the agreement suite for the better (docs/BENCHMARKS.md).
+  double contact_time_constant = 0.02;
 };
 
 /// Checks the options; throws InputError naming the first bad one.
