@@ -100,6 +100,9 @@ void addSimulateCommand(CLI::App& app, int* result) {
   cmd->add_option("--grip", o->sim.grip,
                   "How far the wrapping section's circle closes during the wait, m")
       ->capture_default_str();
+  cmd->add_option("--grip-force", o->sim.grip_force_limit,
+                  "The wrap stops closing once it presses the target this hard, N")
+      ->capture_default_str();
   cmd->add_option("--links", o->sim.physics.links_per_section, "Rigid links per section")
       ->capture_default_str();
   cmd->add_option("--timestep", o->sim.physics.timestep, "Physics time step, s")

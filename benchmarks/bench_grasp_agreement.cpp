@@ -1,9 +1,9 @@
 // Force closure predicted against lifted in physics (issue 11): a suite of grasps over
-// circles (by the OctArm with uniform 25 mm tubes, below), boxes and irregular polygons, wraps from 0.3 to 1.3, squeezes of 0 to 1.5 cm
-// and frictions from 0 to 1. Each grasp is a free grasping configuration of the target's
-// planning problem, reached from its pre-grasp (the distal section curled in a quarter,
-// shortest), simulated with simulate's defaults. Prints one line per grasp (CSV) and
-// the table of docs/BENCHMARKS.md.
+// circles (by the OctArm with uniform 25 mm tubes, below), boxes and irregular polygons, wraps from
+// 0.3 to 1.3, squeezes of 0 to 1.5 cm and frictions from 0 to 1. Each grasp is a free grasping
+// configuration of the target's planning problem, reached from its pre-grasp (the distal section
+// curled in a quarter, shortest), simulated with simulate's defaults. Prints one line per grasp
+// (CSV) and the table of docs/BENCHMARKS.md.
 //
 //   bench_grasp_agreement [--count N] [--seed S] [--csv FILE]
 #include <ompl/util/Console.h>
@@ -26,7 +26,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 SceneObject randomTarget(std::mt19937_64& rng, int kind) {
-  auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  auto u = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
   const Eigen::Vector2d centre(u(-0.35, 0.25), u(0.35, 0.8));
   SceneObject o;
   if (kind == 0) {
@@ -40,7 +42,8 @@ SceneObject randomTarget(std::mt19937_64& rng, int kind) {
     std::vector<double> angles;
     for (int k = 0; k < n; ++k) angles.push_back(2.0 * kPi * (k + u(-0.3, 0.3)) / n);
     std::vector<Eigen::Vector2d> v;
-    for (double a : angles) v.push_back(centre + r * u(0.65, 1.0) * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    for (double a : angles)
+      v.push_back(centre + r * u(0.65, 1.0) * Eigen::Vector2d(std::cos(a), std::sin(a)));
     o = SceneObject::makePolygon("target", v);
   }
   o.height = u(0.08, 0.15);
@@ -135,8 +138,15 @@ int main(int argc, char** argv) {
     }
     if (!clear) continue;
     scene.start = pre;
-    Row row{kKinds[kind], scene.wrap, scene.squeeze, scene.objects[0].friction,
-            scene.objects[0].mass, chosen.grasp_case, {}, {}, {}};
+    Row row{kKinds[kind],
+            scene.wrap,
+            scene.squeeze,
+            scene.objects[0].friction,
+            scene.objects[0].mass,
+            chosen.grasp_case,
+            {},
+            {},
+            {}};
     row.quality = evaluateGrasp(arm, grasp, scene.objects[0], scene.squeeze);
     {
       const ObjectFrame frame = objectFrame(scene.objects[0]);
@@ -160,8 +170,7 @@ int main(int argc, char** argv) {
           a << "  - {kappa: [" << sec.kappa.min << ", " << sec.kappa.max << "], length: ["
             << sec.length.min << ", " << sec.length.max << "], radius: " << sec.radius
             << ", kappa_rate: " << sec.kappa_rate << ", length_rate: " << sec.length_rate
-            << ", bending_stiffness: " << sec.bending_stiffness << ", mass: " << sec.mass
-            << "}\n";
+            << ", bending_stiffness: " << sec.bending_stiffness << ", mass: " << sec.mass << "}\n";
         }
       }
       std::ofstream p(stem + ".json");
@@ -179,9 +188,10 @@ int main(int argc, char** argv) {
   std::ofstream out;
   if (!csv.empty()) out.open(csv);
   std::ostream& table = csv.empty() ? std::cout : out;
-  table << "kind,case,wrap,squeeze,friction,mass,force_closure,quality,enclosure,contact_arc_deg,"
-           "epsilon,closed_fc,closed_epsilon,closed_enclosure,reached,lifted,rise,slip,tilt_deg,push,"
-           "max_grip,grip_at_lift\n";
+  table
+      << "kind,case,wrap,squeeze,friction,mass,force_closure,quality,enclosure,contact_arc_deg,"
+         "epsilon,closed_fc,closed_epsilon,closed_enclosure,reached,lifted,rise,slip,tilt_deg,push,"
+         "max_grip,grip_at_lift\n";
   int agree = 0, tp = 0, tn = 0, fp = 0, fn = 0;
   for (const Row& r : rows) {
     const bool predicted = r.quality.force_closure, lifted = r.sim.lifted;
@@ -190,13 +200,13 @@ int main(int argc, char** argv) {
     tn += !predicted && !lifted;
     fp += predicted && !lifted;
     fn += !predicted && lifted;
-    table << r.kind << ',' << r.grasp_case << ',' << r.wrap << ',' << r.squeeze << ','
-          << r.friction << ',' << r.mass << ',' << predicted << ',' << r.quality.quality << ','
+    table << r.kind << ',' << r.grasp_case << ',' << r.wrap << ',' << r.squeeze << ',' << r.friction
+          << ',' << r.mass << ',' << predicted << ',' << r.quality.quality << ','
           << r.quality.enclosure << ',' << r.quality.contact_arc * 180 / kPi << ','
           << r.quality.epsilon << ',' << r.closed.force_closure << ',' << r.closed.epsilon << ','
-          << r.closed.enclosure << ',' << r.sim.execution.reached() << ',' << lifted << ',' << r.sim.rise << ','
-          << r.sim.slip << ',' << r.sim.tilt * 180 / kPi << ',' << r.sim.target_push << ','
-          << r.sim.max_grip_force << ',' << gripAtLift(r.sim) << '\n';
+          << r.closed.enclosure << ',' << r.sim.execution.reached() << ',' << lifted << ','
+          << r.sim.rise << ',' << r.sim.slip << ',' << r.sim.tilt * 180 / kPi << ','
+          << r.sim.target_push << ',' << r.sim.max_grip_force << ',' << gripAtLift(r.sim) << '\n';
   }
   std::cout << "\n| | lifted | not lifted |\n|---|---|---|\n"
             << "| force closure predicted | " << tp << " | " << fp << " |\n"

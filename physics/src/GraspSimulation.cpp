@@ -88,6 +88,7 @@ void validateSimulationOptions(const SimulationOptions& o) {
   check(o.lift_duration, o.lift_duration > 0.0, "lift duration", "must be positive");
   check(o.hold, o.hold >= 0.0, "hold", "must be a number >= 0");
   check(o.grip, o.grip >= 0.0 && o.grip < 0.05, "--grip", "must be in [0, 0.05) m");
+  check(o.grip_force_limit, o.grip_force_limit > 0.0, "--grip-force", "must be positive");
   check(o.period, o.period > 0.0, "--period", "must be positive");
   check(o.ramp, o.ramp > 0.0, "--ramp", "must be positive");
   check(o.record_period, o.record_period > 0.0, "record period", "must be positive");
@@ -157,8 +158,19 @@ SimulationResult simulateGrasp(const Scene& scene, const std::vector<Configurati
 
   if (result.execution.reached()) {
     const double t_wait = model.time();
-    arm.holdAt(closedGrip(scene.arm, path.back(), options.grip));
-    arm.advanceTo(t_wait + options.delay);
+    // The wrap closes over the first half of the wait, and stops closing once it presses
+    // the target with the grip force limit: a pneumatic section's pressure bounds its force.
+    const double close_time = 0.5 * options.delay;
+    const double step = 0.01;
+    double closure = 0.0;
+    for (double t = t_wait; t < t_wait + options.delay - 1e-9; t += step) {
+      if (monitor.grip() < options.grip_force_limit && close_time > 0.0) {
+        closure = std::min(options.grip, closure + options.grip * step / close_time);
+      }
+      arm.holdAt(closedGrip(scene.arm, path.back(), close_time > 0.0 ? closure : options.grip));
+      arm.advanceTo(std::min(t + step, t_wait + options.delay));
+    }
+    if (options.delay <= 0.0) arm.holdAt(closedGrip(scene.arm, path.back(), options.grip));
     lift_position = model.objectPosition(target);
     lift_relative =
         model.linkRotation(wrap_link).transpose() * (lift_position - model.linkPosition(wrap_link));

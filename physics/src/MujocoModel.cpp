@@ -65,8 +65,9 @@ Eigen::Vector2d centroid(const std::vector<Eigen::Vector2d>& p) {
 void objectXml(std::ostringstream& body, std::ostringstream& assets, const SceneObject& o,
                size_t index, const PhysicsOptions& options) {
   const std::string name = objectName(index);
-  const std::string contact = "\" contype=\"1\" conaffinity=\"3\" condim=\"3\" priority=\"1\" solref=\"" +
-                              std::to_string(options.contact_time_constant) + " 1\"";
+  const std::string contact =
+      "\" contype=\"1\" conaffinity=\"3\" condim=\"3\" priority=\"1\" solref=\"" +
+      std::to_string(options.contact_time_constant) + " 1\"";
   std::ostringstream friction;
   friction << " friction=\"" << o.friction << " 0.005 0.0001\"";
   const double half_h = 0.5 * o.height;
@@ -128,12 +129,12 @@ void validatePhysicsOptions(const PhysicsOptions& o) {
   positive(o.impratio, "impratio");
   if (!(o.arm_friction >= 0.0)) throw InputError("arm friction: must not be negative");
   if (o.noslip_iterations < 0) throw InputError("noslip iterations: must not be negative");
+  if (o.servo_period < 4.0 * o.timestep) {
+    throw InputError("servo period: must be at least 4 time steps for a stable servo");
+  }
   positive(o.contact_time_constant, "contact time constant");
   if (o.contact_time_constant < 2.0 * o.timestep) {
     throw InputError("contact time constant: must be at least 2 time steps");
-  }
-  if (o.servo_period < 4.0 * o.timestep) {
-    throw InputError("servo period: must be at least 4 time steps for a stable servo");
   }
 }
 

@@ -141,5 +141,11 @@ TEST_CASE("bad simulation options are one-line errors naming the option") {
   o = {};
   o.physics.timestep = 0.02;  // the servos' 50 ms period needs at least 4 steps
   requireError(o, "servo period");
+  o = {};
+  o.physics.contact_time_constant = 0.005;  // MuJoCo needs two steps of 5 ms
+  requireError(o, "contact time constant");
+  o = {};
+  o.grip_force_limit = 0.0;
+  requireError(o, "--grip-force");
   REQUIRE_THROWS_AS(simulateGrasp(op1().scene, {}), InputError);
 }

@@ -27,6 +27,9 @@ struct SimulationOptions {
   /// m by which the wrapping (distal) section's circle closes during the wait: the
   /// pressure a pneumatic wrap keeps up, which makes the grip. 0 holds the planned grasp.
   double grip = 0.01;
+  /// N: the wrap stops closing once it presses the target this hard (the pressure limit
+  /// of a pneumatic section); it closes over the first half of the wait.
+  double grip_force_limit = 30.0;
   double period = 0.01;         ///< s between setpoints (as `execute`)
   double ramp = 0.5;            ///< s to reach a rate limit (as `execute`)
   double record_period = 0.02;  ///< s between recorded samples
