@@ -84,6 +84,7 @@ if(CGRASP_HAVE_PHYSICS)
   add_subdirectory(physics)
 endif()
 add_subdirectory(benchmarks)
+add_subdirectory(apps/pipeline)
 
 # Umbrella target: every module.
 get_property(CGRASP_MODULE_TARGETS GLOBAL PROPERTY CGRASP_MODULES)

@@ -101,4 +101,13 @@ nlohmann::json toJson(const Eigen::Vector2d& p) {
   return nlohmann::json::array({p.x(), p.y()});
 }
 
+nlohmann::json toJson(const Configuration& q) {
+  nlohmann::json kappa = nlohmann::json::array(), length = nlohmann::json::array();
+  for (int i = 0; i < q.sections(); ++i) {
+    kappa.push_back(q.kappa[i]);
+    length.push_back(q.length[i]);
+  }
+  return {{"kappa", kappa}, {"length", length}};
+}
+
 }  // namespace cgrasp::cli

@@ -39,6 +39,8 @@ Configuration configurationFromOptions(const Arm& arm, const std::vector<double>
                                        const std::string& prefix = "--");
 
 nlohmann::json toJson(const Eigen::Vector2d& p);
+/// {"kappa": [...], "length": [...]}, as paths are written (CONVENTIONS.md §6).
+nlohmann::json toJson(const Configuration& q);
 
 /// Adds one subcommand to the app; `*result` receives its exit code when it runs.
 using CommandAdder = void (*)(CLI::App& app, int* result);

@@ -30,15 +30,6 @@ struct PlanOptions {
   bool json = false;
 };
 
-nlohmann::json configurationJson(const Configuration& q) {
-  nlohmann::json kappa = nlohmann::json::array(), length = nlohmann::json::array();
-  for (int i = 0; i < q.sections(); ++i) {
-    kappa.push_back(q.kappa[i]);
-    length.push_back(q.length[i]);
-  }
-  return {{"kappa", kappa}, {"length", length}};
-}
-
 int runPlan(const PlanOptions& o) {
   if (o.seed >= 0) ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o.seed));
   if (!(o.time > 0.0) || !std::isfinite(o.time)) {
@@ -88,14 +79,14 @@ int runPlan(const PlanOptions& o) {
     for (const auto& c : result.circles) {
       circles.push_back({{"center", toJson(c.center)}, {"radius", c.radius}});
     }
-    nlohmann::json grasp = configurationJson(result.path.back());
+    nlohmann::json grasp = toJson(result.path.back());
     grasp["case"] = result.grasp_case;
     grasp["circles"] = circles;
     grasp["force_closure"] = result.force_closure;
     grasp["quality"] = result.quality;
     out["grasp"] = grasp;
     nlohmann::json path = nlohmann::json::array();
-    for (const auto& q : result.path) path.push_back(configurationJson(q));
+    for (const auto& q : result.path) path.push_back(toJson(q));
     out["path"] = path;
     out["path_length"] = result.length;
     if (!o.svg.empty()) {

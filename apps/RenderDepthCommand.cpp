@@ -7,6 +7,7 @@
 
 #include "CliSupport.h"
 #include "cgrasp/common/InputError.h"
+#include "cgrasp/perception/ArmMask.h"
 #include "cgrasp/perception/DepthRenderer.h"
 #include "cgrasp/validity/Scene.h"
 
@@ -22,6 +23,7 @@ struct RenderOptionsCli {
   double dropout = 0.0;
   std::uint64_t seed = 1;
   bool json = false;
+  bool with_arm = false;
 };
 
 /// Parses "ID=H" values of --object-height.
@@ -72,7 +74,8 @@ int runRender(const RenderOptionsCli& o) {
   ro.noise_sigma = o.noise;
   ro.dropout = o.dropout;
   ro.seed = o.seed;
-  const RenderedView view = renderView(camera, prisms, ro);
+  RenderedView view = renderView(camera, prisms, ro);
+  if (o.with_arm) drawArm(view.depth, camera, scene.arm, scene.start);
   writeDepthImage(o.out, view.depth, camera.depth_scale);
   if (!o.rgb_out.empty()) writePpm(o.rgb_out, view.color);
 
@@ -111,6 +114,8 @@ void addRenderDepthCommand(CLI::App& app, int* result) {
   cmd->add_option("--dropout", o->dropout, "Fraction of pixels without a reading")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Noise seed")->capture_default_str();
+  cmd->add_flag("--with-arm", o->with_arm,
+                "Draw the arm at the scene's start too (its tubes lie on the table)");
   cmd->add_flag("--json", o->json, "Print JSON");
   bind(cmd, result, [o]() { return runRender(*o); });
 }

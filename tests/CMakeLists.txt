@@ -17,7 +17,7 @@ function(cgrasp_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(module kinematics state_spaces goals validity planners benchmarks hw perception apps fuzz)
+foreach(module kinematics state_spaces goals validity planners benchmarks hw perception apps pipeline fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

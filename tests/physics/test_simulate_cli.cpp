@@ -100,3 +100,25 @@ TEST_CASE("simulate: bad input is exit 2 with one line naming what is wrong") {
     REQUIRE(r.err.find('\n') == r.err.size() - 1);
   }
 }
+
+TEST_CASE("run --physics waits, lifts and reports lifted or not_lifted with the lift's time") {
+  const std::string camera = kScenes + "../cameras/kinect_overhead.yaml";
+  const std::string depth = uniqueTempFile("cgrasp_op1_frame", ".pgm");
+  REQUIRE(runCli("render-depth --scene " + kScenes + "op1_grasp_lift.yaml --camera " + camera +
+                     " --out " + depth + " --with-arm",
+                 120)
+              .code == 0);
+  const CliResult r = runCli("run --depth " + depth + " --camera " + camera +
+                                 " --start-kappa -1.8 3.3 -4.0 --start-length 0.30 0.28 0.35"
+                                 " --wrap 0.8 --squeeze 0.01 --physics --delay 0.5 --json",
+                             300);
+  INFO(r.err);
+  const auto j = nlohmann::json::parse(r.out);
+  const std::string status = j["status"];
+  REQUIRE((status == "lifted" || status == "not_lifted"));
+  REQUIRE(r.code == (status == "lifted" ? 0 : 1));
+  REQUIRE(j["times"]["delay"].get<double>() == Approx(0.5));
+  REQUIRE(j["times"]["lift"].get<double>() == Approx(3.0));  // 2 s rising, 1 s held
+  REQUIRE(j["execution"]["summary"].get<std::string>().find("lifted") != std::string::npos);
+  std::remove(depth.c_str());
+}
