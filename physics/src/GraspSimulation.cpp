@@ -76,13 +76,7 @@ SimulationSnapshot snapshot(MujocoModel& model, size_t objects, const std::strin
 }  // namespace
 
 void validateSimulationOptions(const SimulationOptions& o) {
-  auto check = [](double v, bool ok, const char* key, const char* rule) {
-    if (!std::isfinite(v) || !ok) {
-      std::ostringstream os;
-      os << key << ": " << rule << ", got " << v;
-      throw InputError(os.str());
-    }
-  };
+  const auto check = requireOption;
   check(o.delay, o.delay >= 0.0, "--delay", "must be a number >= 0");
   check(o.lift, o.lift >= 0.0 && o.lift <= 0.5, "--lift", "must be in [0, 0.5] m");
   check(o.lift_duration, o.lift_duration > 0.0, "lift duration", "must be positive");

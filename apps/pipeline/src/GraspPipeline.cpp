@@ -93,13 +93,7 @@ std::vector<Eigen::Vector2d> grownOutline(const std::vector<Eigen::Vector2d>& ou
 }
 
 void validateRunRequest(const RunRequest& r) {
-  auto check = [](double v, bool ok, const char* key, const char* rule) {
-    if (!std::isfinite(v) || !ok) {
-      std::ostringstream os;
-      os << key << ": " << rule << ", got " << v;
-      throw InputError(os.str());
-    }
-  };
+  const auto check = requireOption;
   check(r.obstacle_margin, r.obstacle_margin >= 0.0 && r.obstacle_margin < 0.2, "--margin",
         "must be in [0, 0.2) m");
   check(r.arm_mask_margin, r.arm_mask_margin >= 0.0 && r.arm_mask_margin < 0.2, "--arm-mask-margin",

@@ -3,7 +3,9 @@
 /// small shared module for errors and file reading (`cgrasp::common`).
 #pragma once
 
+#include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -35,5 +37,14 @@ class InputError : public std::runtime_error {
  public:
   explicit InputError(const std::string& message) : std::runtime_error(oneLine(message)) {}
 };
+
+/// Throws InputError "<key>: <rule>, got <value>" unless `value` is finite and `ok`: the
+/// check of one numeric option, NaN and infinities included.
+inline void requireOption(double value, bool ok, const char* key, const char* rule) {
+  if (std::isfinite(value) && ok) return;
+  std::ostringstream os;
+  os << key << ": " << rule << ", got " << value;
+  throw InputError(os.str());
+}
 
 }  // namespace cgrasp
