@@ -33,6 +33,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(PNG 1.6 REQUIRED)  # perception: 16-bit depth and colour PNG (docs/PERCEPTION.md)
 find_package(Boost REQUIRED)
 find_package(ccd REQUIRED)
 find_package(fcl 0.7 REQUIRED)

@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev
   libboost-system-dev libompl-dev ompl-demos libfcl-dev libccd-dev liboctomap-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev catch2 libbenchmark-dev
-  python3 python3-matplotlib python3-numpy zlib1g-dev
+  python3 python3-matplotlib python3-numpy zlib1g-dev libpng-dev
   libmujoco-dev libqhull-dev
 )
 missing=()

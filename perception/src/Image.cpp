@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "PngCodec.h"
 #include "cgrasp/common/InputError.h"
 
 namespace cgrasp::perception {
@@ -200,6 +201,48 @@ DepthImage parsePfm(const std::string& bytes, const std::string& source) {
   return image;
 }
 
+/// round(depth / depth_scale) in 1..65535, else 0 (no reading), as the sensor would store it.
+std::uint16_t depthUnits(double depth, double depth_scale) {
+  const double units = std::round(depth / depth_scale);
+  return (std::isfinite(units) && units >= 1.0 && units <= 65535.0)
+             ? static_cast<std::uint16_t>(units)
+             : std::uint16_t{0};
+}
+
+DepthImage depthFromPng(const std::string& bytes, const std::string& source, double depth_scale) {
+  const detail::PngPixels png = detail::decodePng(bytes, source);
+  if (png.channels != 1 || png.bit_depth != 16) {
+    fail(source, std::to_string(png.bit_depth) + "-bit PNG with " + std::to_string(png.channels) +
+                     " channel(s): depth must be a 16-bit single-channel (grey) PNG");
+  }
+  DepthImage image(png.width, png.height);
+  for (size_t i = 0; i < image.depth.size(); ++i) {
+    const std::uint16_t v = png.samples[i];
+    image.depth[i] = v > 0 ? static_cast<double>(v) * depth_scale : 0.0;
+  }
+  return image;
+}
+
+RgbImage colorFromPng(const std::string& bytes, const std::string& source) {
+  const detail::PngPixels png = detail::decodePng(bytes, source);
+  RgbImage image(png.width, png.height);
+  const auto channels = static_cast<size_t>(png.channels);
+  const unsigned max = png.bit_depth == 16 ? 65535u : 255u;
+  for (size_t i = 0; i < image.pixels.size(); ++i) {
+    for (size_t c = 0; c < 3; ++c) {
+      // Grey (+ alpha) replicates its one colour sample; RGBA drops alpha.
+      const unsigned v = png.samples[i * channels + (channels >= 3 ? c : 0)];
+      image.pixels[i][c] = static_cast<std::uint8_t>((v * 255u + max / 2) / max);
+    }
+  }
+  return image;
+}
+
+bool endsWith(const std::string& s, const char* suffix) {
+  const size_t n = std::strlen(suffix);
+  return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
+}
+
 }  // namespace
 
 int DepthImage::validCount() const {
@@ -211,11 +254,12 @@ int DepthImage::validCount() const {
 DepthImage parseDepthImage(const std::string& bytes, const std::string& source,
                            double depth_scale) {
   requireScale(depth_scale, source);
+  if (detail::isPng(bytes)) return depthFromPng(bytes, source, depth_scale);
   const std::string magic = bytes.substr(0, 2);
   if (magic == "P5") return parsePgm(bytes, source, depth_scale, false);
   if (magic == "P2") return parsePgm(bytes, source, depth_scale, true);
   if (magic == "Pf" || magic == "PF") return parsePfm(bytes, source);
-  fail(source, "not a depth image: expected a PGM (P5/P2) or grey-scale PFM (Pf) file");
+  fail(source, "not a depth image: expected a 16-bit PNG, a PGM (P5/P2) or a grey-scale PFM (Pf)");
 }
 
 DepthImage readDepthImage(const std::string& path, double depth_scale) {
@@ -229,10 +273,7 @@ void writeDepthPgm(const std::string& path, const DepthImage& image, double dept
   const size_t header = bytes.size();
   bytes.resize(header + 2 * image.depth.size());
   for (size_t i = 0; i < image.depth.size(); ++i) {
-    const double units = std::round(image.depth[i] / depth_scale);
-    const unsigned v = (std::isfinite(units) && units >= 1.0 && units <= 65535.0)
-                           ? static_cast<unsigned>(units)
-                           : 0u;
+    const unsigned v = depthUnits(image.depth[i], depth_scale);
     bytes[header + 2 * i] = static_cast<char>(v >> 8);
     bytes[header + 2 * i + 1] = static_cast<char>(v & 0xff);
   }
@@ -254,10 +295,23 @@ void writeDepthPfm(const std::string& path, const DepthImage& image) {
   writeFile(path, bytes);
 }
 
+void writeDepthPng(const std::string& path, const DepthImage& image, double depth_scale) {
+  requireScale(depth_scale, path);
+  detail::PngPixels png;
+  png.width = image.width;
+  png.height = image.height;
+  png.channels = 1;
+  png.bit_depth = 16;
+  png.samples.reserve(image.depth.size());
+  for (double d : image.depth) png.samples.push_back(depthUnits(d, depth_scale));
+  writeFile(path, detail::encodePng(png, path));
+}
+
 void writeDepthImage(const std::string& path, const DepthImage& image, double depth_scale) {
-  const bool pfm = path.size() >= 4 && path.compare(path.size() - 4, 4, ".pfm") == 0;
-  if (pfm) {
+  if (endsWith(path, ".pfm")) {
     writeDepthPfm(path, image);
+  } else if (endsWith(path, ".png")) {
+    writeDepthPng(path, image, depth_scale);
   } else {
     writeDepthPgm(path, image, depth_scale);
   }
@@ -292,6 +346,37 @@ void writePpm(const std::string& path, const RgbImage& image) {
       "P6\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
   for (const auto& p : image.pixels) bytes.append(reinterpret_cast<const char*>(p.data()), 3);
   writeFile(path, bytes);
+}
+
+RgbImage parseColorImage(const std::string& bytes, const std::string& source) {
+  if (detail::isPng(bytes)) return colorFromPng(bytes, source);
+  if (bytes.substr(0, 2) != "P6") {
+    fail(source, "not a colour image: expected an 8-bit PNG or a binary PPM (P6)");
+  }
+  return parsePpm(bytes, source);
+}
+
+RgbImage readColorImage(const std::string& path) {
+  return parseColorImage(readFile(path, "colour image"), path);
+}
+
+void writePng(const std::string& path, const RgbImage& image) {
+  detail::PngPixels png;
+  png.width = image.width;
+  png.height = image.height;
+  png.channels = 3;
+  png.bit_depth = 8;
+  png.samples.reserve(3 * image.pixels.size());
+  for (const auto& p : image.pixels) png.samples.insert(png.samples.end(), p.begin(), p.end());
+  writeFile(path, detail::encodePng(png, path));
+}
+
+void writeColorImage(const std::string& path, const RgbImage& image) {
+  if (endsWith(path, ".ppm")) {
+    writePpm(path, image);
+  } else {
+    writePng(path, image);
+  }
 }
 
 }  // namespace cgrasp::perception

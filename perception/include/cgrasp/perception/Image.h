@@ -1,8 +1,10 @@
 /// \file Image.h
-/// Depth and colour images and the files they come in: 16-bit PGM (the Kinect's raw depth,
-/// integer units of the camera's depth scale, usually millimetres), 32-bit float PFM (metres)
-/// and 8-bit PPM colour. Written here rather than borrowed from OpenCV so the library has no
-/// imaging dependency; malformed files are InputErrors that name the file and the problem.
+/// Depth and colour images and the files they come in (CONVENTIONS.md §9): 16-bit grey PNG
+/// or PGM (the sensor's raw depth in integer units of the camera's depth scale, usually
+/// millimetres, as Kinect, Xtion and RealSense recordings and the TUM and ROS tools store
+/// it), 32-bit float PFM (metres), and 8-bit PNG or PPM colour. PNG goes through libpng
+/// (see docs/PERCEPTION.md for why libpng); the Netpbm formats are simple enough to read
+/// here. Malformed files are InputErrors that name the file and the problem.
 #pragma once
 
 #include <array>
@@ -44,9 +46,11 @@ struct RgbImage {
   size_t index(int u, int v) const { return static_cast<size_t>(v) * width + u; }
 };
 
-/// Reads a depth image, recognising the format from its magic number: binary (P5) or ASCII
-/// (P2) PGM of up to 16 bits, where a value v > 0 means v * depth_scale metres; or a
-/// grey-scale PFM (Pf) in metres, where non-positive and non-finite values mean no reading.
+/// Reads a depth image, recognising the format from its magic number: a 16-bit grey PNG or a
+/// binary (P5) or ASCII (P2) PGM of up to 16 bits, where a value v > 0 means v * depth_scale
+/// metres (0: no reading); or a grey-scale PFM (Pf) in metres, where non-positive and
+/// non-finite values mean no reading. An 8-bit or colour PNG is refused: it cannot hold
+/// sensor depth.
 /// Throws InputError "<path>: <problem>".
 DepthImage readDepthImage(const std::string& path, double depth_scale);
 /// The same from the file's bytes; `source` names them in messages.
@@ -57,7 +61,10 @@ DepthImage parseDepthImage(const std::string& bytes, const std::string& source, 
 void writeDepthPgm(const std::string& path, const DepthImage& image, double depth_scale);
 /// Writes a little-endian grey-scale PFM in metres (no quantisation).
 void writeDepthPfm(const std::string& path, const DepthImage& image);
-/// Writes a depth image by the file name's extension: ".pfm" float metres, else 16-bit PGM.
+/// Writes a 16-bit grey PNG with round(depth / depth_scale) per pixel, as writeDepthPgm.
+void writeDepthPng(const std::string& path, const DepthImage& image, double depth_scale);
+/// Writes a depth image by the file name's extension: ".pfm" float metres, ".png" 16-bit
+/// PNG, else 16-bit PGM.
 void writeDepthImage(const std::string& path, const DepthImage& image, double depth_scale);
 
 /// Reads a binary (P6) PPM of 8 or 16 bits per channel (16 bits are scaled to 8).
@@ -65,5 +72,14 @@ RgbImage readPpm(const std::string& path);
 RgbImage parsePpm(const std::string& bytes, const std::string& source);
 /// Writes a binary 8-bit PPM.
 void writePpm(const std::string& path, const RgbImage& image);
+
+/// Reads a colour image by its magic number: an 8 or 16-bit PNG (RGB, RGBA: alpha dropped,
+/// grey: replicated, 16 bits scaled to 8) or a binary PPM as readPpm.
+RgbImage readColorImage(const std::string& path);
+RgbImage parseColorImage(const std::string& bytes, const std::string& source);
+/// Writes an 8-bit RGB PNG.
+void writePng(const std::string& path, const RgbImage& image);
+/// Writes a colour image by the file name's extension: ".ppm" PPM, else PNG.
+void writeColorImage(const std::string& path, const RgbImage& image);
 
 }  // namespace cgrasp::perception
