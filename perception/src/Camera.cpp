@@ -4,12 +4,14 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/common/detail/YamlReader.h"
+#include "cgrasp/perception/CameraInfo.h"
 
 namespace cgrasp::perception {
 
@@ -24,24 +26,33 @@ std::string num(double v) {
 class CameraParser : private detail::YamlReader {
  public:
   using YamlReader::guarded;
-  explicit CameraParser(std::string source) : YamlReader(std::move(source)) {}
+  CameraParser(std::string source, std::string folder)
+      : YamlReader(std::move(source)), folder_(std::move(folder)) {}
 
   CameraModel parse(const std::string& text) {
     const YAML::Node root = load(text);
     if (!root.IsMap()) fail("", "expected a mapping with width, height, intrinsics, extrinsics");
     checkKeys(root, "",
-              {"width", "height", "intrinsics", "extrinsics", "depth_scale", "depth_range"});
+              {"width", "height", "intrinsics", "intrinsics_file", "extrinsics", "depth_scale",
+               "depth_range"});
     CameraModel c;
     c.source = source();
-    c.width = integer(required(root, "width", ""), "width");
-    c.height = integer(required(root, "height", ""), "height");
-    const YAML::Node in = required(root, "intrinsics", "");
-    if (!in.IsMap()) fail("intrinsics", "expected {fx, fy, cx, cy}");
-    checkKeys(in, "intrinsics", {"fx", "fy", "cx", "cy"});
-    c.intrinsics.fx = number(required(in, "fx", "intrinsics"), "intrinsics.fx");
-    c.intrinsics.fy = number(required(in, "fy", "intrinsics"), "intrinsics.fy");
-    c.intrinsics.cx = number(required(in, "cx", "intrinsics"), "intrinsics.cx");
-    c.intrinsics.cy = number(required(in, "cy", "intrinsics"), "intrinsics.cy");
+    if (root["intrinsics"] && root["intrinsics_file"]) {
+      fail("intrinsics_file", "give either intrinsics or intrinsics_file, not both");
+    }
+    if (const YAML::Node file = root["intrinsics_file"]) {
+      intrinsicsFromCameraInfo(root, scalar(file, "intrinsics_file"), &c);
+    } else {
+      c.width = integer(required(root, "width", ""), "width");
+      c.height = integer(required(root, "height", ""), "height");
+      const YAML::Node in = required(root, "intrinsics", "");
+      if (!in.IsMap()) fail("intrinsics", "expected {fx, fy, cx, cy}");
+      checkKeys(in, "intrinsics", {"fx", "fy", "cx", "cy"});
+      c.intrinsics.fx = number(required(in, "fx", "intrinsics"), "intrinsics.fx");
+      c.intrinsics.fy = number(required(in, "fy", "intrinsics"), "intrinsics.fy");
+      c.intrinsics.cx = number(required(in, "cx", "intrinsics"), "intrinsics.cx");
+      c.intrinsics.cy = number(required(in, "cy", "intrinsics"), "intrinsics.cy");
+    }
     const YAML::Node ex = required(root, "extrinsics", "");
     if (!ex.IsMap()) fail("extrinsics", "expected {translation, rotation or look_at}");
     checkKeys(ex, "extrinsics", {"translation", "rotation", "look_at"});
@@ -77,6 +88,31 @@ class CameraParser : private detail::YamlReader {
   }
 
  private:
+  /// Size, intrinsics and distortion from a camera_info file; its own errors name it, and a
+  /// width or height given here as well must agree with it.
+  void intrinsicsFromCameraInfo(const YAML::Node& root, const std::string& file,
+                                CameraModel* c) const {
+    const std::filesystem::path path(file);
+    const std::string resolved = path.is_absolute() ? file : (folder_ / path).string();
+    if (!std::filesystem::is_regular_file(resolved)) {
+      fail("intrinsics_file", "cannot open camera_info file " + resolved);
+    }
+    const CameraInfo info = loadCameraInfo(resolved);
+    c->width = info.width;
+    c->height = info.height;
+    c->intrinsics = info.intrinsics;
+    c->distortion = info.distortion;
+    for (const char* key : {"width", "height"}) {
+      if (!root[key]) continue;
+      const int given = integer(root[key], key);
+      const int expected = std::string(key) == "width" ? info.width : info.height;
+      if (given != expected) {
+        fail(key, std::to_string(given) + " disagrees with " + resolved + " (" +
+                      std::to_string(expected) + ")");
+      }
+    }
+  }
+
   int integer(const YAML::Node& node, const std::string& key) const {
     const double v = number(node, key);
     if (v != std::floor(v) || v < 1 || v > 32768) {
@@ -104,6 +140,8 @@ class CameraParser : private detail::YamlReader {
     }
     return m;
   }
+
+  std::filesystem::path folder_;
 };
 
 }  // namespace
@@ -112,8 +150,9 @@ bool CameraModel::project(const Eigen::Vector3d& p_base, double* u, double* v,
                           double* depth) const {
   const Eigen::Vector3d p = rotation.transpose() * (p_base - translation);
   if (!(p.z() > 0.0)) return false;
-  *u = intrinsics.fx * p.x() / p.z() + intrinsics.cx;
-  *v = intrinsics.fy * p.y() / p.z() + intrinsics.cy;
+  const Eigen::Vector2d q = distortion.distort(Eigen::Vector2d(p.x() / p.z(), p.y() / p.z()));
+  *u = intrinsics.fx * q.x() + intrinsics.cx;
+  *v = intrinsics.fy * q.y() + intrinsics.cy;
   *depth = p.z();
   return true;
 }
@@ -152,6 +191,10 @@ void validateCamera(const CameraModel& c) {
     fail("intrinsics.fy", "must be positive, got " + num(k.fy));
   if (!std::isfinite(k.cx)) fail("intrinsics.cx", "must be finite");
   if (!std::isfinite(k.cy)) fail("intrinsics.cy", "must be finite");
+  const PlumbBob& d = c.distortion;
+  for (double v : {d.k1, d.k2, d.p1, d.p2, d.k3}) {
+    if (!std::isfinite(v)) fail("distortion", "coefficients must be finite");
+  }
   if (!c.translation.allFinite()) fail("extrinsics.translation", "must be finite");
   const double orth =
       (c.rotation.transpose() * c.rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
@@ -175,11 +218,12 @@ CameraModel loadCamera(const std::string& path) {
   if (!in) throw InputError(path + ": cannot open camera file");
   std::stringstream text;
   text << in.rdbuf();
-  return parseCamera(text.str(), path);
+  return parseCamera(text.str(), path, std::filesystem::path(path).parent_path().string());
 }
 
-CameraModel parseCamera(const std::string& yaml_text, const std::string& source) {
-  CameraParser parser(source);
+CameraModel parseCamera(const std::string& yaml_text, const std::string& source,
+                        const std::string& folder) {
+  CameraParser parser(source, folder.empty() ? "." : folder);
   return parser.guarded([&] { return parser.parse(yaml_text); });
 }
 

@@ -1,6 +1,7 @@
 /// \file Camera.h
-/// The depth camera: a pinhole model (no lens distortion) and its pose in the arm base frame
-/// (CONVENTIONS.md §1: table = x-z plane, y up), read from the YAML camera file.
+/// The depth camera: a pinhole model with optional plumb_bob lens distortion and its pose in
+/// the arm base frame (CONVENTIONS.md §1: table = x-z plane, y up), read from the YAML
+/// camera file.
 ///
 /// The camera frame is the usual optical frame: x to the image's right, y down the image,
 /// z along the view. Pixel (u, v) is column u, row v, and its centre sits at (u, v), so a
@@ -18,11 +19,16 @@
 /// depth_scale: 0.001                 # metres per unit of a 16-bit depth image
 /// depth_range: [0.4, 4.0]            # optional; readings outside are dropped
 /// \endcode
+/// Instead of `intrinsics`, `intrinsics_file: camera_info.yaml` (relative to the camera
+/// file) takes fx, fy, cx, cy and the lens distortion from a ROS camera_info file; width
+/// and height may then be left out, and must agree with it when given.
 #pragma once
 
 #include <Eigen/Core>
 #include <limits>
 #include <string>
+
+#include "cgrasp/perception/LensDistortion.h"
 
 namespace cgrasp::perception {
 
@@ -39,6 +45,8 @@ struct CameraModel {
   int width = 640;
   int height = 480;
   PinholeIntrinsics intrinsics;
+  /// Lens distortion of the depth image (zero: ideal pinhole).
+  PlumbBob distortion;
   /// Camera axes in the base frame (columns x, y, z): p_base = rotation * p_cam + translation.
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   /// Optical centre in the base frame, m.
@@ -52,15 +60,19 @@ struct CameraModel {
   std::string source = "camera";
 
   /// The direction through pixel (u, v) in the camera frame, scaled to unit depth (z = 1),
-  /// so depth * ray is the point.
+  /// so depth * ray is the point; lens distortion is undone.
   Eigen::Vector3d rayInCamera(double u, double v) const {
-    return {(u - intrinsics.cx) / intrinsics.fx, (v - intrinsics.cy) / intrinsics.fy, 1.0};
+    const Eigen::Vector2d q((u - intrinsics.cx) / intrinsics.fx,
+                            (v - intrinsics.cy) / intrinsics.fy);
+    const Eigen::Vector2d p = distortion.isZero() ? q : distortion.undistort(q);
+    return {p.x(), p.y(), 1.0};
   }
   /// The base-frame point seen at pixel (u, v) with the given depth (m along the axis).
   Eigen::Vector3d backProject(double u, double v, double depth) const {
     return rotation * (depth * rayInCamera(u, v)) + translation;
   }
-  /// Pixel coordinates and depth of a base-frame point; false when it is behind the camera.
+  /// Pixel coordinates (through the lens distortion) and depth of a base-frame point; false
+  /// when it is behind the camera.
   bool project(const Eigen::Vector3d& p_base, double* u, double* v, double* depth) const;
 };
 
@@ -70,10 +82,13 @@ struct CameraModel {
 Eigen::Matrix3d lookAtRotation(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
                                const Eigen::Vector3d& up);
 
-/// Reads a camera file. Throws InputError "<file>: <key>: <problem>".
+/// Reads a camera file (an `intrinsics_file` is resolved against its folder). Throws
+/// InputError "<file>: <key>: <problem>".
 CameraModel loadCamera(const std::string& path);
-/// Parses camera YAML; `source` names the text in messages.
-CameraModel parseCamera(const std::string& yaml_text, const std::string& source);
+/// Parses camera YAML; `source` names the text in messages, `folder` is where a relative
+/// `intrinsics_file` is looked up.
+CameraModel parseCamera(const std::string& yaml_text, const std::string& source,
+                        const std::string& folder = ".");
 /// Checks a camera built in code as the parser does (positive size and focal lengths, a
 /// proper rotation, positive depth scale, a sensible depth range). Throws InputError.
 void validateCamera(const CameraModel& camera);
