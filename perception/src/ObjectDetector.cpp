@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
+#include <limits>
 #include <sstream>
 
+#include "DepthSegmenter.h"
+#include "OcclusionMerge.h"
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/perception/ConvexHull.h"
 
@@ -26,33 +28,6 @@ std::string num(double v) {
   return os.str();
 }
 
-/// Union-find over cells, with path halving; small ids win so labels are deterministic.
-class DisjointSets {
- public:
-  explicit DisjointSets(size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  size_t find(size_t i) {
-    while (parent_[i] != i) {
-      parent_[i] = parent_[parent_[i]];
-      i = parent_[i];
-    }
-    return i;
-  }
-  void unite(size_t a, size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<size_t> parent_;
-};
-
-/// Grid cell key: ix and iz offset into unsigned 32-bit halves, ordered by (ix, iz).
-std::uint64_t cellKey(std::int64_t ix, std::int64_t iz) {
-  const auto bias = std::int64_t{1} << 31;
-  return (static_cast<std::uint64_t>(ix + bias) << 32) | static_cast<std::uint64_t>(iz + bias);
-}
-
 Eigen::Vector2d areaCentroid(const std::vector<Eigen::Vector2d>& p, double area) {
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
   for (size_t i = 0; i < p.size(); ++i) {
@@ -63,7 +38,7 @@ Eigen::Vector2d areaCentroid(const std::vector<Eigen::Vector2d>& p, double area)
   return c / (6.0 * area);
 }
 
-double median(std::vector<double> v) {
+double median(std::vector<double>& v) {
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
   return *mid;
@@ -71,22 +46,69 @@ double median(std::vector<double> v) {
 
 /// The top's height: a high percentile alone sits 1.6 sigma above the top under noise, so it
 /// only seeds a window whose median is taken, twice, which centres on the top plateau.
-double topHeight(std::vector<double> h, double window) {
+/// `near` is scratch space (kept between objects and frames).
+double topHeight(std::vector<double>& h, double window, std::vector<double>* near) {
   const auto rank = static_cast<std::ptrdiff_t>(0.95 * static_cast<double>(h.size() - 1));
   std::nth_element(h.begin(), h.begin() + rank, h.end());
   double level = h[static_cast<size_t>(rank)];
   for (int round = 0; round < 2; ++round) {
-    std::vector<double> near;
+    near->clear();
     for (double v : h) {
-      if (std::abs(v - level) <= window) near.push_back(v);
+      if (std::abs(v - level) <= window) near->push_back(v);
     }
-    if (near.empty()) break;
-    level = median(std::move(near));
+    if (near->empty()) break;
+    level = median(*near);
   }
   return level;
 }
 
+PixelRays timedRays(const CameraModel& camera, double* seconds) {
+  const Clock::time_point start = Clock::now();
+  PixelRays rays(camera);
+  *seconds = secondsSince(start);
+  return rays;
+}
+
 }  // namespace
+
+/// The footprint's hull without sorting every point: the points fall into columns of
+/// kHullColumn in x, and only each column's lowest and highest z can be a hull vertex to
+/// within the column width (any other point of the column lies within kHullColumn of the
+/// segment between those two). So the hull is exact to 0.5 mm and costs one pass.
+bool ObjectDetector::outline(const Segmentation& s, const std::uint32_t* begin,
+                             const std::uint32_t* end, double tolerance,
+                             std::vector<Eigen::Vector2d>* hull) {
+  constexpr double kHullColumn = 0.0005;
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0;
+  for (const std::uint32_t* m = begin; m != end; ++m) {
+    x0 = std::min(x0, s.foot_x[*m]);
+    x1 = std::max(x1, s.foot_x[*m]);
+  }
+  const double column = std::max(kHullColumn, (x1 - x0) / 65536.0);
+  const auto columns = static_cast<size_t>((x1 - x0) / column) + 1;
+  low_.assign(columns, std::numeric_limits<std::uint32_t>::max());
+  high_.assign(columns, std::numeric_limits<std::uint32_t>::max());
+  for (const std::uint32_t* m = begin; m != end; ++m) {
+    const auto c = static_cast<size_t>((s.foot_x[*m] - x0) / column);
+    if (low_[c] == std::numeric_limits<std::uint32_t>::max() || s.foot_z[*m] < s.foot_z[low_[c]]) {
+      low_[c] = *m;
+    }
+    if (high_[c] == std::numeric_limits<std::uint32_t>::max() ||
+        s.foot_z[*m] > s.foot_z[high_[c]]) {
+      high_[c] = *m;
+    }
+  }
+  extremes_.clear();
+  for (size_t c = 0; c < columns; ++c) {
+    if (low_[c] == std::numeric_limits<std::uint32_t>::max()) continue;
+    extremes_.emplace_back(s.foot_x[low_[c]], s.foot_z[low_[c]]);
+    if (high_[c] != low_[c]) extremes_.emplace_back(s.foot_x[high_[c]], s.foot_z[high_[c]]);
+  }
+  *hull = convexHull(extremes_);
+  if (hull->size() < 3) return false;
+  *hull = simplifyConvexPolygon(*hull, tolerance);
+  return true;
+}
 
 void validateOptions(const DetectionOptions& o, const OptionNamer& namer) {
   auto name = [&namer](const std::string& field) {
@@ -107,6 +129,18 @@ void validateOptions(const DetectionOptions& o, const OptionNamer& namer) {
   if (o.min_cluster_points < 3) {
     fail("min_cluster_points", "must be at least 3, got " + std::to_string(o.min_cluster_points));
   }
+  if (!(o.depth_noise >= 0.0) || !std::isfinite(o.depth_noise)) {
+    fail("depth_noise", "must not be negative, got " + num(o.depth_noise));
+  }
+  if (!(o.depth_jump > 0.0) || !std::isfinite(o.depth_jump)) {
+    fail("depth_jump", "must be positive, got " + num(o.depth_jump));
+  }
+  if (!(o.depth_jump_quadratic >= 0.0) || !std::isfinite(o.depth_jump_quadratic)) {
+    fail("depth_jump_quadratic", "must not be negative, got " + num(o.depth_jump_quadratic));
+  }
+  if (o.plane_samples < 3) {
+    fail("plane_samples", "must be at least 3, got " + std::to_string(o.plane_samples));
+  }
   if (!(o.min_cluster_area >= 0.0)) fail("min_cluster_area", "must not be negative");
   if (!(o.simplify_tolerance >= 0.0) || !std::isfinite(o.simplify_tolerance)) {
     fail("simplify_tolerance", "must not be negative, got " + num(o.simplify_tolerance));
@@ -126,9 +160,16 @@ void validateOptions(const DetectionOptions& o, const OptionNamer& namer) {
   }
 }
 
-DetectionResult detectObjects(const DepthImage& depth, const CameraModel& camera,
-                              const DetectionOptions& o, const RgbImage* rgb) {
-  validateOptions(o);
+ObjectDetector::ObjectDetector(const CameraModel& camera, const DetectionOptions& options)
+    : options_((validateCamera(camera), validateOptions(options), options)),
+      rays_(timedRays(camera, &setup_seconds_)),
+      segmenter_(std::make_unique<DepthSegmenter>(rays_, options_)),
+      pixel_object_(static_cast<size_t>(camera.width) * static_cast<size_t>(camera.height), -1) {}
+
+ObjectDetector::~ObjectDetector() = default;
+
+DetectionResult ObjectDetector::detect(const DepthImage& depth, const RgbImage* rgb) {
+  const CameraModel& camera = rays_.camera();
   if (depth.width != camera.width || depth.height != camera.height ||
       depth.depth.size() != static_cast<size_t>(depth.width) * depth.height) {
     throw InputError("depth image is " + std::to_string(depth.width) + "x" +
@@ -141,163 +182,106 @@ DetectionResult detectObjects(const DepthImage& depth, const CameraModel& camera
                      std::to_string(depth.width) + "x" + std::to_string(depth.height) +
                      " (it must be registered to the depth image)");
   }
+  const DetectionOptions& o = options_;
   DetectionResult result;
+  result.timing.camera_setup = setup_seconds_;
   const Clock::time_point start = Clock::now();
 
-  // 1. Back-projection. The per-column and per-row ray factors are shared by all pixels.
-  Clock::time_point t = Clock::now();
-  std::vector<double> ray_x(static_cast<size_t>(depth.width)),
-      ray_y(static_cast<size_t>(depth.height));
-  for (int u = 0; u < depth.width; ++u) {
-    ray_x[static_cast<size_t>(u)] = (u - camera.intrinsics.cx) / camera.intrinsics.fx;
-  }
-  for (int v = 0; v < depth.height; ++v) {
-    ray_y[static_cast<size_t>(v)] = (v - camera.intrinsics.cy) / camera.intrinsics.fy;
-  }
-  std::vector<Eigen::Vector3d> points;
-  std::vector<std::uint32_t> pixel_of;
-  points.reserve(depth.depth.size());
-  pixel_of.reserve(depth.depth.size());
-  const Eigen::Matrix3d& R = camera.rotation;
-  for (int v = 0; v < depth.height; ++v) {
-    for (int u = 0; u < depth.width; ++u) {
-      const double d = depth.at(u, v);
-      if (!(d > 0.0) || !std::isfinite(d) || d < camera.min_depth || d > camera.max_depth) {
-        continue;
+  // 1. Table plane from an even subsample of the pixels with a reading.
+  Clock::time_point t = start;
+  const int n_pixels = depth.width * depth.height;
+  const int stride = std::max(
+      1, static_cast<int>(std::sqrt(static_cast<double>(n_pixels) / std::max(1, o.plane_samples))));
+  samples_.clear();
+  for (int v = stride / 2; v < depth.height; v += stride) {
+    for (int u = stride / 2; u < depth.width; u += stride) {
+      const size_t i = depth.index(u, v);
+      const double d = depth.depth[i];
+      if (d > 0.0 && d >= camera.min_depth && d <= camera.max_depth) {
+        samples_.push_back(rays_.point(i, d));
       }
-      const Eigen::Vector3d p_cam(d * ray_x[static_cast<size_t>(u)],
-                                  d * ray_y[static_cast<size_t>(v)], d);
-      points.push_back(R * p_cam + camera.translation);
-      pixel_of.push_back(static_cast<std::uint32_t>(depth.index(u, v)));
     }
   }
-  result.valid_pixels = static_cast<int>(points.size());
-  result.timing.back_projection = secondsSince(t);
-
-  // 2. Table plane.
-  t = Clock::now();
   if (o.table == TableModel::Ransac) {
-    result.table = fitPlaneRansac(points, o.ransac);
+    RansacOptions ransac = o.ransac;
+    ransac.max_scored_points = static_cast<int>(samples_.size()) + 1;
+    result.table = fitPlaneRansac(samples_, ransac);
   } else {
-    result.table = evaluatePlane(Plane{}, points, o.ransac.threshold);
+    result.table = evaluatePlane(Plane{}, samples_, o.ransac.threshold);
     result.table.found = true;  // trusted by definition; the figures still tell how well
   }
   result.timing.table_plane = secondsSince(t);
   if (!result.table.found) {
+    result.valid_pixels = depth.validCount();
+    result.table.points = result.valid_pixels;
     result.timing.total = secondsSince(start);
     return result;
   }
   const Plane& plane = result.table.plane;
 
-  // 3. Height band, then the drop onto the table along its normal.
+  // 2-4. Heights, image components, footprints, touching footprints merged.
+  DepthSegmenter& seg = *segmenter_;
   t = Clock::now();
-  std::vector<Eigen::Vector2d> flat;
-  std::vector<double> heights;
-  std::vector<std::uint32_t> flat_pixel;
-  for (size_t i = 0; i < points.size(); ++i) {
-    const double h = plane.height(points[i]);
-    if (h < o.min_height || h > o.max_height) continue;
-    const Eigen::Vector3d q = points[i] - h * plane.normal;
-    const Eigen::Vector2d xz(q.x(), q.z());
-    if ((xz.array() < o.roi_min.array()).any() || (xz.array() > o.roi_max.array()).any()) {
-      continue;
-    }
-    flat.push_back(xz);
-    heights.push_back(h);
-    flat_pixel.push_back(pixel_of[i]);
-  }
-  result.above_table_points = static_cast<int>(flat.size());
+  seg.classify(depth, plane);
   result.timing.height_filter = secondsSince(t);
-
-  // 4. Occupancy grid clustering: sort points by cell, unite 8-connected occupied cells.
   t = Clock::now();
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(flat.size());
-  for (size_t i = 0; i < flat.size(); ++i) {
-    const auto ix = static_cast<std::int64_t>(std::floor(flat[i].x() / o.cell_size));
-    const auto iz = static_cast<std::int64_t>(std::floor(flat[i].y() / o.cell_size));
-    keyed[i] = {cellKey(ix, iz), static_cast<std::uint32_t>(i)};
-  }
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<std::uint64_t> cells;
-  std::vector<size_t> cell_of_entry(keyed.size());
-  for (size_t i = 0; i < keyed.size(); ++i) {
-    if (cells.empty() || cells.back() != keyed[i].first) cells.push_back(keyed[i].first);
-    cell_of_entry[i] = cells.size() - 1;
-  }
-  DisjointSets sets(cells.size());
-  auto lookup = [&](std::uint64_t key) -> std::ptrdiff_t {
-    const auto it = std::lower_bound(cells.begin(), cells.end(), key);
-    return (it != cells.end() && *it == key) ? it - cells.begin() : -1;
-  };
-  const auto bias = std::int64_t{1} << 31;
-  for (size_t c = 0; c < cells.size(); ++c) {
-    const auto ix = static_cast<std::int64_t>(cells[c] >> 32) - bias;
-    const auto iz = static_cast<std::int64_t>(cells[c] & 0xffffffffu) - bias;
-    // The four "forward" neighbours; the other four see this cell as theirs.
-    const std::uint64_t next[4] = {cellKey(ix, iz + 1), cellKey(ix + 1, iz - 1),
-                                   cellKey(ix + 1, iz), cellKey(ix + 1, iz + 1)};
-    for (std::uint64_t key : next) {
-      const std::ptrdiff_t other = lookup(key);
-      if (other >= 0) sets.unite(c, static_cast<size_t>(other));
-    }
-  }
-  std::vector<std::ptrdiff_t> cluster_of_root(cells.size(), -1);
-  std::vector<std::vector<std::uint32_t>> clusters;
-  std::vector<size_t> cluster_cells;
-  for (size_t c = 0; c < cells.size(); ++c) {
-    const size_t root = sets.find(c);
-    if (cluster_of_root[root] < 0) {
-      cluster_of_root[root] = static_cast<std::ptrdiff_t>(clusters.size());
-      clusters.emplace_back();
-      cluster_cells.push_back(0);
-    }
-    ++cluster_cells[static_cast<size_t>(cluster_of_root[root])];
-  }
-  for (size_t i = 0; i < keyed.size(); ++i) {
-    const size_t root = sets.find(cell_of_entry[i]);
-    clusters[static_cast<size_t>(cluster_of_root[root])].push_back(keyed[i].second);
-  }
+  seg.connect(depth);
   result.timing.clustering = secondsSince(t);
+  t = Clock::now();
+  seg.project(depth, plane);
+  result.timing.back_projection = secondsSince(t);
+  t = Clock::now();
+  seg.merge();
+  result.timing.merging = secondsSince(t);
+  const Segmentation& s = seg.result();
+  result.valid_pixels = s.valid_pixels;
+  result.table.points = s.valid_pixels;
+  result.table.inliers = s.table_inliers;
+  result.table.rms = s.table_rms;
+  result.above_table_points = s.in_band;
+  result.rejected_clusters = s.rejected_clusters;
 
   // 5. Outlines.
   t = Clock::now();
-  const double cell_area = o.cell_size * o.cell_size;
-  for (size_t k = 0; k < clusters.size(); ++k) {
-    const std::vector<std::uint32_t>& members = clusters[k];
-    if (static_cast<int>(members.size()) < o.min_cluster_points ||
-        static_cast<double>(cluster_cells[k]) * cell_area < o.min_cluster_area) {
-      ++result.rejected_clusters;
-      continue;
-    }
-    std::vector<Eigen::Vector2d> pts;
-    pts.reserve(members.size());
-    for (std::uint32_t i : members) pts.push_back(flat[i]);
-    std::vector<Eigen::Vector2d> hull = convexHull(std::move(pts));
-    if (hull.size() < 3) {
-      ++result.rejected_clusters;
-      continue;
-    }
-    hull = simplifyConvexPolygon(hull, o.simplify_tolerance);
+  for (int k = 0; k < s.objects; ++k) {
+    const std::uint32_t* begin = s.order.data() + s.offsets[static_cast<size_t>(k)];
+    const std::uint32_t* end = s.order.data() + s.offsets[static_cast<size_t>(k) + 1];
     DetectedObject obj;
-    obj.area = signedArea(hull);
-    obj.centroid = areaCentroid(hull, obj.area);
-    obj.outline = std::move(hull);
-    obj.points = static_cast<int>(members.size());
-    std::vector<double> h;
-    h.reserve(members.size());
-    for (std::uint32_t i : members) h.push_back(heights[i]);
-    obj.height = topHeight(std::move(h), std::max(0.005, 3.0 * result.table.rms));
-    if (rgb) {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (std::uint32_t i : members) {
-        const auto& c = rgb->pixels[flat_pixel[i]];
-        sum += Eigen::Vector3d(c[0], c[1], c[2]);
+    if (static_cast<int>(end - begin) < o.min_cluster_points ||
+        !outline(s, begin, end, o.simplify_tolerance, &obj.outline) ||
+        signedArea(obj.outline) < o.min_cluster_area) {
+      ++result.rejected_clusters;
+      continue;
+    }
+    obj.area = signedArea(obj.outline);
+    obj.centroid = areaCentroid(obj.outline, obj.area);
+    obj.points = static_cast<int>(end - begin);
+    heights_.clear();
+    Eigen::Vector3d color_sum = Eigen::Vector3d::Zero();
+    for (const std::uint32_t* m = begin; m != end; ++m) {
+      heights_.push_back(static_cast<double>(s.height[*m]));
+      const std::uint32_t pixel = s.pixel[*m];
+      const int u = static_cast<int>(pixel % static_cast<std::uint32_t>(depth.width));
+      const int v = static_cast<int>(pixel / static_cast<std::uint32_t>(depth.width));
+      obj.truncated =
+          obj.truncated || u == 0 || v == 0 || u == depth.width - 1 || v == depth.height - 1;
+      if (rgb) {
+        const auto& c = rgb->pixels[pixel];
+        color_sum += Eigen::Vector3d(c[0], c[1], c[2]);
       }
+    }
+    obj.height = topHeight(heights_, std::max(0.005, 3.0 * result.table.rms), &window_);
+    if (rgb) {
       obj.has_color = true;
-      obj.color = sum / (255.0 * static_cast<double>(members.size()));
+      obj.color = color_sum / (255.0 * static_cast<double>(obj.points));
+    }
+    for (const std::uint32_t* m = begin; m != end; ++m) {
+      pixel_object_[s.pixel[*m]] = static_cast<std::int32_t>(result.objects.size());
     }
     result.objects.push_back(std::move(obj));
   }
+  mergeOccludedParts(&result.objects, pixel_object_, s.weak_links, depth, camera, plane, o);
+  for (std::uint32_t pixel : s.pixel) pixel_object_[pixel] = -1;
   std::sort(result.objects.begin(), result.objects.end(),
             [](const DetectedObject& a, const DetectedObject& b) {
               const double da = a.centroid.norm(), db = b.centroid.norm();
@@ -310,6 +294,13 @@ DetectionResult detectObjects(const DepthImage& depth, const CameraModel& camera
   result.timing.outlines = secondsSince(t);
   result.timing.total = secondsSince(start);
   return result;
+}
+
+DetectionResult detectObjects(const DepthImage& depth, const CameraModel& camera,
+                              const DetectionOptions& options, const RgbImage* rgb) {
+  validateOptions(options);
+  ObjectDetector detector(camera, options);
+  return detector.detect(depth, rgb);
 }
 
 std::vector<SceneObject> toSceneObjects(const DetectionResult& result) {

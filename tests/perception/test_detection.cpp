@@ -219,6 +219,7 @@ TEST_CASE("Shapes: a non-convex object gives its hull; close, tiny and flat obje
   DetectionOptions low;
   low.min_height = 0.003;
   low.min_cluster_area = 5e-5;
+  low.depth_noise = 0.0;  // a noise-free render: no quantisation floor under the 5 mm disc
   CHECK(detectObjects(renderDepth(cam, all), cam, low).objects.size() == 5);
 }
 

@@ -1,28 +1,40 @@
 /// \file ObjectDetector.h
-/// Objects on the table from one overhead depth frame (paper, Sec. II-B): the frame is
-/// back-projected into the arm base frame, the table plane is found (RANSAC, or taken as the
-/// calibrated y = 0), points inside a height band above it are dropped onto the table,
-/// clustered as 8-connected cells of an occupancy grid in (x, z), and each cluster large
-/// enough to be an object is outlined by its convex hull, optionally simplified. Objects are
-/// numbered by the distance of their centroid from the arm base, so the same view always
-/// gives the same ids.
+/// Objects on the table from one depth frame (paper, Sec. II-B), seen from overhead or
+/// obliquely (up to about 60 degrees off the table normal, 0.5 to 2 m away). Everything
+/// works on the depth image itself:
+///  1. the table plane: RANSAC on an evenly subsampled set of pixels (or the calibrated
+///     y = 0);
+///  2. each pixel's height above it, from precomputed per-pixel rays (PixelRays); pixels in
+///     the height band are candidates, isolated depth spikes (flying pixels at edges) are
+///     dropped;
+///  3. candidates that are neighbours in the image with depths closer than a threshold that
+///     grows with depth (the sensor's quantisation does) form image components, so an
+///     object seen obliquely stays whole even where its points fall apart on the table
+///     (a bowl's rim and inner wall);
+///  4. components whose footprints on the table touch (adjacent cells of a `cell_size`
+///     grid) are one object, as objects that touch are one grasp target;
+///  5. each object large enough is outlined by the convex hull of its footprint, simplified.
+/// Objects are numbered by the distance of their centroid from the arm base, so the same view
+/// always gives the same ids.
 ///
-/// What the outline means: a prism's top face projects exactly onto its footprint, and the
-/// visible sides project onto its edges, so the hull approaches the footprint to within
-/// about one pixel's footprint on the table (2-3 mm for a Kinect at 1.2 m). A non-convex
-/// object is reported as its convex hull; two objects closer than about one grid cell merge.
+/// What the outline means: a prism's top face drops exactly onto its footprint, and the
+/// visible sides onto its edges, so the hull approaches the footprint to within about one
+/// pixel's footprint on the table. A non-convex object is reported as its convex hull.
 /// Everything above the table counts, the arm included: keep it out of view or out of the
 /// region of interest.
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "cgrasp/perception/Camera.h"
 #include "cgrasp/perception/Image.h"
+#include "cgrasp/perception/PixelRays.h"
 #include "cgrasp/perception/TablePlane.h"
 #include "cgrasp/validity/Scene.h"
 
@@ -41,13 +53,23 @@ struct DetectionOptions {
   /// max_height is not an object on the table (a hand, the camera mount).
   double min_height = 0.01;
   double max_height = 1.0;
-  /// Occupancy grid cell on the table, m. Must exceed the spacing of the projected points
-  /// (about depth / fx) or objects fragment; objects closer than a cell merge.
+  /// The sensor's depth noise at 1 m, m; it grows with depth squared (structured light and
+  /// stereo quantise disparity). The lowest object point is max(min_height, 3 noise d^2) at
+  /// depth d, so a distant table's quantisation steps never become objects.
+  double depth_noise = 0.0025;
+  /// Image neighbours belong to one surface while their depths differ by at most
+  /// depth_jump + depth_jump_quadratic * d^2 (m, d in m): larger steps are an occluding edge.
+  double depth_jump = 0.01;
+  double depth_jump_quadratic = 0.02;
+  /// Grid cell on the table, m: image components with footprints in the same or adjacent
+  /// cells are one object (touching objects are one target).
   double cell_size = 0.005;
   /// A cluster is an object only with at least this many points and this footprint
-  /// (occupied cells times cell area, m^2); smaller ones are noise or speckle.
+  /// (area of its outline, m^2); smaller ones are noise or speckle.
   int min_cluster_points = 30;
   double min_cluster_area = 2e-4;
+  /// Pixels subsampled (evenly) for the table plane's RANSAC.
+  int plane_samples = 6000;
   /// Simplification of the hull (see simplifyConvexPolygon), m; 0 keeps every hull vertex.
   double simplify_tolerance = 0.002;
   /// Region of interest on the table (x, z), m: points outside are ignored.
@@ -68,6 +90,8 @@ struct DetectedObject {
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  ///< outline's area centroid
   double area = 0.0;                                   ///< outline's area, m^2
   int points = 0;                                      ///< points in the cluster
+  /// The object reaches the image border: its outline is only the part in view.
+  bool truncated = false;
   /// Mean colour of the object's pixels (0..1), when a colour image was given.
   bool has_color = false;
   Eigen::Vector3d color = Eigen::Vector3d::Zero();
@@ -75,12 +99,16 @@ struct DetectedObject {
 
 /// Wall-clock time of each step, seconds.
 struct DetectionTiming {
-  double back_projection = 0.0;
-  double table_plane = 0.0;
-  double height_filter = 0.0;
-  double clustering = 0.0;
-  double outlines = 0.0;
-  double total = 0.0;
+  double table_plane = 0.0;      ///< subsampling and RANSAC
+  double height_filter = 0.0;    ///< per-pixel height, band and flying-pixel test
+  double clustering = 0.0;       ///< image components
+  double back_projection = 0.0;  ///< footprints of the candidates on the table
+  double merging = 0.0;          ///< touching footprints joined on the table grid
+  double outlines = 0.0;         ///< hulls, heights, colours, ids
+  double total = 0.0;            ///< from the decoded frame to the objects
+  /// The camera's per-pixel rays, once per camera (ObjectDetector's constructor); not part
+  /// of `total`, which a stream of frames pays per frame.
+  double camera_setup = 0.0;
 };
 
 struct DetectionResult {
@@ -100,10 +128,45 @@ using OptionNamer = std::function<std::string(const std::string& field)>;
 /// "options.<field>").
 void validateOptions(const DetectionOptions& options, const OptionNamer& name = nullptr);
 
-/// Detects the objects in a depth frame taken by `camera`. `rgb`, if given, must be
-/// registered to the depth image (same size, pixel for pixel, as the Kinect's registered
-/// mode) and only colours the objects. Throws InputError when the image sizes do not match
-/// the camera or the options are invalid.
+class DepthSegmenter;
+struct Segmentation;
+
+/// A detector for one camera: the per-pixel rays and every buffer are made once, so a frame
+/// costs no allocation proportional to its pixels. Not thread-safe: one per thread.
+class ObjectDetector {
+ public:
+  /// Throws InputError for invalid options or camera.
+  ObjectDetector(const CameraModel& camera, const DetectionOptions& options = {});
+  ~ObjectDetector();
+  ObjectDetector(const ObjectDetector&) = delete;
+  ObjectDetector& operator=(const ObjectDetector&) = delete;
+
+  /// Detects the objects in a frame of this camera. `rgb`, if given, must be registered to
+  /// the depth image (same size, pixel for pixel) and only colours the objects. Throws
+  /// InputError when the image sizes do not match the camera.
+  DetectionResult detect(const DepthImage& depth, const RgbImage* rgb = nullptr);
+
+  const CameraModel& camera() const { return rays_.camera(); }
+  const DetectionOptions& options() const { return options_; }
+
+ private:
+  bool outline(const Segmentation& s, const std::uint32_t* begin, const std::uint32_t* end,
+               double tolerance, std::vector<Eigen::Vector2d>* hull);
+
+  DetectionOptions options_;
+  double setup_seconds_ = 0.0;  // before rays_, which sets it
+  PixelRays rays_;
+  std::unique_ptr<DepthSegmenter> segmenter_;
+  std::vector<std::int32_t> pixel_object_;  // per pixel: the object owning it, -1 none
+  // Scratch kept between frames.
+  std::vector<Eigen::Vector3d> samples_;
+  std::vector<double> heights_, window_;
+  std::vector<std::uint32_t> low_, high_;
+  std::vector<Eigen::Vector2d> extremes_;
+};
+
+/// Detects the objects in a depth frame taken by `camera` (a one-shot ObjectDetector).
+/// Throws InputError when the image sizes do not match the camera or the options are invalid.
 DetectionResult detectObjects(const DepthImage& depth, const CameraModel& camera,
                               const DetectionOptions& options = {}, const RgbImage* rgb = nullptr);
 
