@@ -1,4 +1,4 @@
-// `cgrasp detect`: objects on the table from an overhead depth frame (paper, Sec. II-B), as
+// `cgrasp detect`: objects on the table from a depth frame (paper, Sec. II-B), as
 // outlines in the arm base frame, optionally written out as a planning scene (CONVENTIONS §6).
 #include <algorithm>
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/goals/ObjectCircle.h"
 #include "cgrasp/kinematics/ArmFile.h"
+#include "cgrasp/perception/DetectionOverlay.h"
 #include "cgrasp/perception/ObjectDetector.h"
 #include "cgrasp/validity/Scene.h"
 
@@ -19,7 +20,7 @@ namespace cgrasp::cli {
 namespace {
 
 struct DetectOptions {
-  std::string depth, camera, rgb;
+  std::string depth, camera, rgb, overlay;
   std::string plane = "ransac";
   double min_height = 0.01;
   double max_height = 1.0;
@@ -27,6 +28,8 @@ struct DetectOptions {
   int min_points = 30;
   double min_area = 2e-4;
   double simplify = 0.002;
+  double depth_noise = 0.0025;
+  double depth_jump = 0.01;
   std::vector<double> roi;
   std::uint64_t seed = 1;
   bool json = false;
@@ -58,7 +61,7 @@ int runDetect(const DetectOptions& o) {
   }
   RgbImage rgb;
   if (!o.rgb.empty()) {
-    rgb = readPpm(o.rgb);
+    rgb = readColorImage(o.rgb);
     if (rgb.width != depth.width || rgb.height != depth.height) {
       throw InputError(o.rgb + ": image is " + std::to_string(rgb.width) + "x" +
                        std::to_string(rgb.height) + " but the depth image is " +
@@ -80,6 +83,8 @@ int runDetect(const DetectOptions& o) {
   d.min_cluster_points = o.min_points;
   d.min_cluster_area = o.min_area;
   d.simplify_tolerance = o.simplify;
+  d.depth_noise = o.depth_noise;
+  d.depth_jump = o.depth_jump;
   d.ransac.seed = o.seed;
   if (!o.roi.empty()) {
     requireFinite(o.roi, "--roi");
@@ -98,6 +103,8 @@ int runDetect(const DetectOptions& o) {
         {"min_cluster_points", "--min-points"},
         {"min_cluster_area", "--min-area"},
         {"simplify_tolerance", "--simplify"},
+        {"depth_noise", "--depth-noise"},
+        {"depth_jump", "--depth-jump"},
         {"roi", "--roi"}};
     const auto it = options.find(field);
     return it == options.end() ? "options." + field : it->second;
@@ -139,6 +146,7 @@ int runDetect(const DetectOptions& o) {
                         {"centroid", toJson(obj.centroid)},
                         {"area", obj.area},
                         {"points", obj.points},
+                        {"truncated", obj.truncated},
                         {"circle", {{"center", toJson(circle.center)}, {"radius", circle.radius}}}};
     if (obj.has_color) j["color"] = toJson3(obj.color);
     objects.push_back(j);
@@ -148,12 +156,23 @@ int runDetect(const DetectOptions& o) {
   out["above_table_points"] = r.above_table_points;
   out["rejected_clusters"] = r.rejected_clusters;
   const DetectionTiming& t = r.timing;
-  out["timing"] = {{"back_projection", t.back_projection},
-                   {"table_plane", t.table_plane},
+  out["timing"] = {{"table_plane", t.table_plane},
                    {"height_filter", t.height_filter},
                    {"clustering", t.clustering},
+                   {"back_projection", t.back_projection},
+                   {"merging", t.merging},
                    {"outlines", t.outlines},
-                   {"total", t.total}};
+                   {"total", t.total},
+                   {"camera_setup", t.camera_setup}};
+  if (!o.overlay.empty()) {
+    std::vector<TableCircle> circles;
+    for (const DetectedObject& obj : r.objects) {
+      const ObjectCircle c = minimumEnclosingCircle(obj.outline);
+      circles.push_back({c.center, c.radius});
+    }
+    writeColorImage(o.overlay, drawDetectionOverlay(depth, camera, r, circles));
+    out["overlay"] = o.overlay;
+  }
 
   int code = kSolved;
   std::string problem;
@@ -200,6 +219,7 @@ int runDetect(const DetectOptions& o) {
                 << " m, area " << obj.area << " m^2\n";
     }
     std::cout << std::setprecision(1) << "detection took " << 1e3 * t.total << " ms\n";
+    if (out.contains("overlay")) std::cout << "overlay written to " << o.overlay << '\n';
     if (out.contains("scene")) std::cout << "scene written to " << o.scene_out << '\n';
   }
   if (!problem.empty()) std::cerr << "cgrasp: " << problem << '\n';
@@ -209,12 +229,15 @@ int runDetect(const DetectOptions& o) {
 void addDetectCommand(CLI::App& app, int* result) {
   auto o = std::make_shared<DetectOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "detect", "Detect objects on the table in an overhead depth image (polygon outlines)");
-  cmd->add_option("--depth", o->depth, "Depth image: 16-bit PGM (camera depth_scale) or PFM (m)")
+      "detect", "Detect objects on the table in a depth image (polygon outlines)");
+  cmd->add_option("--depth", o->depth,
+                  "Depth image: 16-bit PNG or PGM (camera depth_scale), or PFM (m)")
       ->required();
   cmd->add_option("--camera", o->camera, "Camera file (intrinsics, pose in the base frame)")
       ->required();
-  cmd->add_option("--rgb", o->rgb, "Registered colour image (PPM): mean colour per object");
+  cmd->add_option("--rgb", o->rgb, "Registered colour image (PNG or PPM): mean colour per object");
+  cmd->add_option("--overlay", o->overlay,
+                  "Write the depth in false colour with the detections drawn on it (PNG)");
   cmd->add_option("--plane", o->plane, "Table plane: ransac (estimated) or calibrated (y = 0)")
       ->capture_default_str();
   cmd->add_option("--min-height", o->min_height, "Lowest object point above the table, m")
@@ -227,6 +250,13 @@ void addDetectCommand(CLI::App& app, int* result) {
   cmd->add_option("--min-area", o->min_area, "Smallest object footprint, m^2")
       ->capture_default_str();
   cmd->add_option("--simplify", o->simplify, "Outline simplification tolerance, m (0: none)")
+      ->capture_default_str();
+  cmd->add_option(
+         "--depth-noise", o->depth_noise,
+         "Depth noise at 1 m (grows with depth^2), m: raises the lowest object point far away")
+      ->capture_default_str();
+  cmd->add_option("--depth-jump", o->depth_jump,
+                  "Depth step between image neighbours that separates surfaces, m (+ 0.02 d^2)")
       ->capture_default_str();
   cmd->add_option("--roi", o->roi, "Region of interest on the table: XMIN XMAX ZMIN ZMAX")
       ->expected(4);

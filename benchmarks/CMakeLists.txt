@@ -1,8 +1,9 @@
 # The benchmark harness (a library the CLI's `bench` uses) and the Google Benchmark
 # programs: every bench_*.cpp is one program; results go to docs/BENCHMARKS.md.
 cgrasp_add_module(benchmarks
-  SOURCES src/GraspBenchmark.cpp src/ReferenceCertification.cpp
-  PUBLIC_DEPS cgrasp::planners ompl::ompl)
+  SOURCES src/GraspBenchmark.cpp src/ReferenceCertification.cpp src/RealDepthScore.cpp
+  PUBLIC_DEPS cgrasp::planners cgrasp::perception ompl::ompl
+  PRIVATE_DEPS $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 if(CGRASP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
