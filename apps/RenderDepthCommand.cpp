@@ -74,7 +74,7 @@ int runRender(const RenderOptionsCli& o) {
   ro.seed = o.seed;
   const RenderedView view = renderView(camera, prisms, ro);
   writeDepthImage(o.out, view.depth, camera.depth_scale);
-  if (!o.rgb_out.empty()) writePpm(o.rgb_out, view.color);
+  if (!o.rgb_out.empty()) writeColorImage(o.rgb_out, view.color);
 
   nlohmann::json objects = nlohmann::json::array();
   for (const Prism& p : prisms) objects.push_back({{"id", p.footprint.id}, {"height", p.height}});
@@ -101,9 +101,10 @@ void addRenderDepthCommand(CLI::App& app, int* result) {
       "render-depth", "Render a synthetic depth image of a scene file's objects as prisms");
   cmd->add_option("--scene", o->scene, "Scene file (CONVENTIONS §6)")->required();
   cmd->add_option("--camera", o->camera, "Camera file")->required();
-  cmd->add_option("--out", o->out, "Depth image to write: .pgm (16-bit) or .pfm (float m)")
+  cmd->add_option("--out", o->out, "Depth image to write: .png or .pgm (16-bit), or .pfm (float m)")
       ->required();
-  cmd->add_option("--rgb-out", o->rgb_out, "Also write the registered colour image (PPM)");
+  cmd->add_option("--rgb-out", o->rgb_out,
+                  "Also write the registered colour image (.ppm: PPM, else PNG)");
   cmd->add_option("--height", o->height, "Height of every object, m")->capture_default_str();
   cmd->add_option("--object-height", o->object_heights, "Height of one object: ID=HEIGHT (m)");
   cmd->add_option("--noise", o->noise, "Gaussian depth noise, m (standard deviation)")

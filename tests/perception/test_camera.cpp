@@ -137,3 +137,32 @@ TEST_CASE("Depth of a table and a box under the overhead camera, computed by han
   CHECK(with_box.at(319, 192) == Approx(1.1).margin(1e-9));
   CHECK(with_box.at(319, 190) == Approx(1.2).margin(1e-9));
 }
+
+TEST_CASE("Depth of a table and a box under a camera 60 degrees off vertical, by hand") {
+  // The camera 1 m above the origin looks at (0, 0, sqrt 3): 60 degrees off the table normal,
+  // 2 m along its axis. Its axes: z = (0, -1, sqrt 3) / 2, image down y = (0, -sqrt 3, -1) / 2.
+  // The ray of row v (column cx) is y_v Y + Z with y_v = (v - cy) / fy, and meets the plane
+  // at height H where 1 - d (1 + sqrt(3) y_v) / 2 = H: d = 2 (1 - H) / (1 + sqrt(3) y_v).
+  CameraModel cam;
+  cam.translation = {0.0, 1.0, 0.0};
+  const double s3 = std::sqrt(3.0);
+  cam.rotation = lookAtRotation(cam.translation, {0.0, 0.0, s3}, {0.0, 1.0, 0.0});
+  validateCamera(cam);
+  CHECK(cam.rotation.col(2).isApprox(Eigen::Vector3d(0.0, -0.5, s3 / 2)));
+  CHECK(cam.rotation.col(1).isApprox(Eigen::Vector3d(0.0, -s3 / 2, -0.5)));
+  const DepthImage table = renderDepth(cam, {}, {});
+  // Column 319.5 lies between pixels: columns 319 and 320 are 0.5 px off, which the depth
+  // along the axis does not see (the table is level across the image's rows).
+  for (int v : {0, 120, 239, 240, 344, 479}) {
+    const double yv = (v - 239.5) / 525.0;
+    CHECK(table.at(319, v) == Approx(2.0 / (1.0 + s3 * yv)).epsilon(1e-12));
+  }
+  // A 10 cm box, 0.2 m deep, centred on the axis's foot: the axis meets its front face
+  // (z = sqrt 3 - 0.1) below the top; the ray of row v has z = d (sqrt 3 - y_v) / 2.
+  const SceneObject box = SceneObject::makeBox("box", {0.0, s3}, {0.2, 0.2}, 0.0);
+  const DepthImage with_box = renderDepth(cam, {Prism{box, 0.1}}, {});
+  const double yv = 0.5 / 525.0;                        // row 240
+  const double front = (s3 - 0.1) / (s3 / 2 - yv / 2);  // z of the ray: d (sqrt3/2 - yv/2)
+  CHECK(with_box.at(319, 240) == Approx(front).epsilon(1e-12));
+  CHECK(cam.backProject(319, 240, with_box.at(319, 240)).y() < 0.1);
+}

@@ -289,3 +289,48 @@ TEST_CASE("Mismatched images and bad options are InputErrors") {
   CHECK_THROWS_WITH(renderDepth(cam, {{SceneObject::makeCircle("c", {0, 1}, 0.1), -0.1}}),
                     Catch::Contains("'c'") && Catch::Contains("height"));
 }
+
+TEST_CASE("An oblique view 60 degrees off the table normal still gives one object per object") {
+  CameraModel cam = kinect();
+  // 1.5 m from the workspace centre, 60 degrees off vertical, looking along +z.
+  const Eigen::Vector3d target(0.1, 0.0, 0.7);
+  const double off = 60.0 * 3.141592653589793 / 180.0;
+  cam.translation = target + 1.5 * Eigen::Vector3d(0.0, std::cos(off), -std::sin(off));
+  cam.rotation = lookAtRotation(cam.translation, target, {0.0, 1.0, 0.0});
+  const std::vector<Prism> truth = examplePrisms();
+  for (const Prism& p : truth) REQUIRE(fullyInView(cam, p));
+  RenderOptions ro;
+  ro.noise_sigma = 0.002;
+  ro.dropout = 0.05;
+  const DetectionResult r = detectObjects(renderDepth(cam, truth, ro), cam);
+  // A pixel covers about 1.5 / 525 / cos(60) = 6 mm of table here: 1.5 cm holds.
+  requireMatches(truth, r, 0.015, 0.004);
+  for (const DetectedObject& d : r.objects) CHECK_FALSE(d.truncated);
+}
+
+TEST_CASE("An object cut by the image border is reported truncated; the others are not") {
+  const CameraModel cam = kinect();  // sees x in [-0.73, 0.73] on the table
+  const SceneObject cut = SceneObject::makeBox("cut", {0.72, 0.7}, {0.12, 0.12}, 0.0);
+  const SceneObject whole = SceneObject::makeBox("whole", {0.0, 0.7}, {0.12, 0.12}, 0.0);
+  const DetectionResult r = detectObjects(renderDepth(cam, {{cut, 0.1}, {whole, 0.1}}), cam);
+  REQUIRE(r.objects.size() == 2);
+  for (const DetectedObject& d : r.objects) {
+    const bool is_cut = d.centroid.x() > 0.3;
+    INFO(d.id << " at x = " << d.centroid.x());
+    CHECK(d.truncated == is_cut);
+  }
+}
+
+TEST_CASE("Two boxes that touch are one object; a box behind a taller one stays apart") {
+  CameraModel cam = kinect();
+  const Eigen::Vector3d target(0.0, 0.0, 0.7);
+  cam.translation = Eigen::Vector3d(0.0, 0.8, 0.0);
+  cam.rotation = lookAtRotation(cam.translation, target, {0.0, 1.0, 0.0});
+  // Touching in the footprint: one grasp target, though the image sees a step between them.
+  const SceneObject a = SceneObject::makeBox("a", {0.0, 0.65}, {0.1, 0.1}, 0.0);
+  const SceneObject b = SceneObject::makeBox("b", {0.0, 0.751}, {0.1, 0.1}, 0.0);
+  CHECK(detectObjects(renderDepth(cam, {{a, 0.05}, {b, 0.15}}), cam).objects.size() == 1);
+  // 4 cm apart, the nearer one taller: two objects, however the far one is hidden.
+  const SceneObject c = SceneObject::makeBox("c", {0.0, 0.79}, {0.1, 0.1}, 0.0);
+  CHECK(detectObjects(renderDepth(cam, {{a, 0.15}, {c, 0.05}}), cam).objects.size() == 2);
+}

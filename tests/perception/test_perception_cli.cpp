@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "HandPng.h"
 #include "cgrasp/perception/ConvexHull.h"
+#include "cgrasp/perception/Image.h"
 #include "cgrasp/validity/Scene.h"
 #include "support/CliRun.h"
 
@@ -153,4 +155,61 @@ TEST_CASE("render-depth rejects bad input with one line") {
   const Run detect = run("detect --json --depth " + pfm + " --camera " + kCamera);
   REQUIRE(detect.code == 0);
   CHECK(nlohmann::json::parse(detect.out)["objects"].size() == 3);
+}
+
+TEST_CASE("detect reads 16-bit PNG depth and writes an overlay; bad PNG and camera files exit 2") {
+  const std::string depth = temp("cgrasp_cli_depth.png");
+  const std::string rgb = temp("cgrasp_cli_rgb.png");
+  REQUIRE(run("render-depth --scene " + kScene + " --camera " + kCamera + " --out " + depth +
+              " --rgb-out " + temp("cgrasp_cli_rgb.ppm"))
+              .code == 0);
+  perception::writePng(rgb, perception::readColorImage(temp("cgrasp_cli_rgb.ppm")));
+  const std::string overlay = temp("cgrasp_cli_overlay.png");
+  const Run ok = run("detect --json --depth " + depth + " --camera " + kCamera + " --rgb " + rgb +
+                     " --overlay " + overlay);
+  REQUIRE(ok.code == 0);
+  const auto j = nlohmann::json::parse(ok.out);
+  CHECK(j["objects"].size() == 3);
+  CHECK(j["objects"][0]["truncated"] == false);
+  CHECK(j["objects"][0].contains("color"));
+  CHECK(j["timing"]["total"].get<double>() > 0.0);
+  CHECK(j["overlay"] == overlay);
+  const perception::RgbImage picture = perception::readColorImage(overlay);
+  CHECK(picture.width == 640);
+  CHECK(picture.height == 480);
+  // The outlines are drawn white over the dimmed false colour.
+  size_t white = 0;
+  for (const auto& p : picture.pixels) white += (p[0] == 255 && p[1] == 255 && p[2] == 255);
+  CHECK(white > 500);
+
+  const std::string truncated = temp("cgrasp_cut.png");
+  {
+    const std::string bytes =
+        cgrasp::test::handPng(640, 480, 1, 16, std::vector<std::uint16_t>(640 * 480, 1200));
+    std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  }
+  requireOneLineError(run("detect --depth " + truncated + " --camera " + kCamera),
+                      "cgrasp_cut.png");
+  const std::string eight = temp("cgrasp_8bit.png");
+  std::ofstream(eight, std::ios::binary)
+      << cgrasp::test::handPng(640, 480, 1, 8, std::vector<std::uint16_t>(640 * 480, 120));
+  requireOneLineError(run("detect --depth " + eight + " --camera " + kCamera), "8-bit PNG");
+  const std::string small = temp("cgrasp_small.png");
+  std::ofstream(small, std::ios::binary)
+      << cgrasp::test::handPng(320, 240, 1, 16, std::vector<std::uint16_t>(320 * 240, 1200));
+  requireOneLineError(run("detect --depth " + small + " --camera " + kCamera), "320x240");
+  const std::string info = temp("cgrasp_nan_info.yaml");
+  std::ofstream(info) << "image_width: 640\nimage_height: 480\ncamera_matrix: {rows: 3, cols: 3, "
+                         "data: [.nan, 0, 319.5, 0, 525, 239.5, 0, 0, 1]}\n";
+  const std::string cam = temp("cgrasp_info_cam.yaml");
+  std::ofstream(cam) << "intrinsics_file: " << info
+                     << "\nextrinsics: {translation: [0, 1.2, 0.7], rotation: [[1, 0, 0], "
+                        "[0, 0, -1], [0, 1, 0]]}\n";
+  requireOneLineError(run("detect --depth " + depth + " --camera " + cam), "camera_matrix.data[0]");
+  const std::string unknown = temp("cgrasp_unknown_cam.yaml");
+  std::ofstream(unknown) << "intrinsics_file: " << info << "\nlens: fisheye\n";
+  requireOneLineError(run("detect --depth " + depth + " --camera " + unknown), "lens: unknown key");
+  requireOneLineError(
+      run("detect --depth " + depth + " --camera " + kCamera + " --overlay /nonexistent/dir/o.png"),
+      "/nonexistent/dir/o.png");
 }
