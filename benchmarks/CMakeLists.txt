@@ -8,6 +8,11 @@ cgrasp_add_module(benchmarks
 if(CGRASP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB CGRASP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+  # bench_grasp_agreement needs the force-closure module, which lands on another branch:
+  # until goals/ has it, the program is left out rather than breaking the build.
+  if(NOT EXISTS ${PROJECT_SOURCE_DIR}/goals/include/cgrasp/goals/ForceClosure.h)
+    list(FILTER CGRASP_BENCH_SOURCES EXCLUDE REGEX "/bench_grasp_agreement\\.cpp$")
+  endif()
   if(NOT CGRASP_HAVE_PHYSICS)
     list(FILTER CGRASP_BENCH_SOURCES EXCLUDE REGEX "/bench_(physics|grasp_agreement)\\.cpp$")
   endif()

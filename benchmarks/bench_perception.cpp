@@ -29,24 +29,28 @@ void detect(benchmark::State& state, double noise, TableModel model) {
   const Frame frame(noise);
   DetectionOptions o;
   o.table = model;
+  // One detector per camera, as a perception loop keeps it: the rays and buffers are made once.
+  ObjectDetector detector(frame.camera, o);
   DetectionTiming sum;
   size_t objects = 0;
   for (auto _ : state) {
-    const DetectionResult r = detectObjects(frame.depth, frame.camera, o);
+    const DetectionResult r = detector.detect(frame.depth);
     benchmark::DoNotOptimize(r.objects.data());
     objects = r.objects.size();
     sum.back_projection += r.timing.back_projection;
     sum.table_plane += r.timing.table_plane;
     sum.height_filter += r.timing.height_filter;
     sum.clustering += r.timing.clustering;
+    sum.merging += r.timing.merging;
     sum.outlines += r.timing.outlines;
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["objects"] = static_cast<double>(objects);
-  state.counters["backproject_ms"] = 1e3 * sum.back_projection / n;
+  state.counters["footprint_ms"] = 1e3 * sum.back_projection / n;
   state.counters["plane_ms"] = 1e3 * sum.table_plane / n;
   state.counters["filter_ms"] = 1e3 * sum.height_filter / n;
   state.counters["cluster_ms"] = 1e3 * sum.clustering / n;
+  state.counters["merge_ms"] = 1e3 * sum.merging / n;
   state.counters["outline_ms"] = 1e3 * sum.outlines / n;
 }
 
@@ -58,6 +62,11 @@ void BM_DetectRansacNoisy(benchmark::State& s) {
 }
 void BM_DetectCalibrated(benchmark::State& s) {
   detect(s, 0.0, TableModel::Calibrated);
+}
+
+void BM_CameraSetup(benchmark::State& state) {
+  const CameraModel camera = loadCamera(kData + "/cameras/kinect_overhead.yaml");
+  for (auto _ : state) benchmark::DoNotOptimize(PixelRays(camera).x(0));
 }
 
 void BM_RenderDepth(benchmark::State& state) {
@@ -72,5 +81,6 @@ void BM_RenderDepth(benchmark::State& state) {
 BENCHMARK(BM_DetectRansac)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DetectRansacNoisy)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DetectCalibrated)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CameraSetup)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderDepth)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

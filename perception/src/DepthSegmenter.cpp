@@ -23,6 +23,18 @@ DepthSegmenter::DepthSegmenter(const PixelRays& rays, const DetectionOptions& op
   state_.assign(n, kNone);
   parent_.assign(n, 0);
   component_.assign(n, -1);
+  // The per-candidate buffers at full size once, and emptied: their pages are touched here,
+  // not in the first frame (a fresh page costs microseconds; a frame has thousands).
+  auto prepare = [n](auto& v) {
+    v.resize(n);
+    v.clear();
+  };
+  prepare(seg_.pixel);
+  prepare(seg_.height);
+  prepare(seg_.foot_x);
+  prepare(seg_.foot_z);
+  prepare(seg_.order);
+  prepare(comp_of_);
 }
 
 void DepthSegmenter::classify(const DepthImage& depth, const Plane& plane) {

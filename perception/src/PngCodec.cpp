@@ -14,6 +14,9 @@ namespace {
 /// What libpng's callbacks share with the caller. libpng reports errors by a callback that
 /// must not return, so it records the message and longjmps back to the setjmp in the
 /// calling function; only C frames lie between the two, so no destructor is skipped.
+/// 2^25 pixels: 5792 x 5792, far beyond any depth camera.
+constexpr double kMaxPixels = 33554432.0;
+
 struct Session {
   const std::string* in = nullptr;
   size_t pos = 0;
@@ -86,6 +89,10 @@ PngPixels decodePng(const std::string& bytes, const std::string& source) {
   png_read_update_info(png, info);
   image.width = static_cast<int>(png_get_image_width(png, info));
   image.height = static_cast<int>(png_get_image_height(png, info));
+  // A header may claim any size in a few bytes: refuse before allocating for it.
+  if (static_cast<double>(image.width) * image.height > kMaxPixels) {
+    png_error(png, "image too large (more than 2^25 pixels)");
+  }
   image.channels = png_get_channels(png, info);
   image.bit_depth = png_get_bit_depth(png, info);
   const size_t row_bytes = png_get_rowbytes(png, info);
