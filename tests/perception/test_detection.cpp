@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <random>
 #include <set>
 
 #include "cgrasp/common/InputError.h"
@@ -333,4 +334,89 @@ TEST_CASE("Two boxes that touch are one object; a box behind a taller one stays 
   // 4 cm apart, the nearer one taller: two objects, however the far one is hidden.
   const SceneObject c = SceneObject::makeBox("c", {0.0, 0.79}, {0.1, 0.1}, 0.0);
   CHECK(detectObjects(renderDepth(cam, {{a, 0.15}, {c, 0.05}}), cam).objects.size() == 2);
+}
+
+TEST_CASE("Views from 0.6 to 2 m and 0 to 60 degrees off the normal: each object found once") {
+  const SceneObject box = SceneObject::makeBox("box", {-0.07, 0.68}, {0.08, 0.06}, 0.3);
+  const SceneObject can = SceneObject::makeCircle("can", {0.08, 0.72}, 0.04);
+  const std::vector<Prism> truth = {{box, 0.12}, {can, 0.09}};
+  const Eigen::Vector3d target(0.0, 0.0, 0.7);
+  for (double distance : {0.6, 1.0, 2.0}) {
+    for (double degrees : {0.0, 30.0, 60.0}) {
+      CameraModel cam = kinect();
+      cam.min_depth = 0.3;  // the box top is 0.48 m away in the nearest view: a near-range sensor
+      const double off = degrees * 3.141592653589793 / 180.0;
+      // From the side of the base, looking away from it; +x up the image when overhead.
+      cam.translation = target + distance * Eigen::Vector3d(0.0, std::cos(off), -std::sin(off));
+      const Eigen::Vector3d up =
+          degrees == 0.0 ? Eigen::Vector3d(0.0, 0.0, 1.0) : Eigen::Vector3d(0.0, 1.0, 0.0);
+      cam.rotation = lookAtRotation(cam.translation, target, up);
+      for (const Prism& p : truth) REQUIRE(fullyInView(cam, p));
+      RenderOptions ro;
+      ro.noise_sigma = 0.0015 * distance * distance;  // a Kinect's noise grows with d^2
+      ro.dropout = 0.03;
+      INFO(distance << " m, " << degrees << " degrees");
+      const DetectionResult r = detectObjects(renderDepth(cam, truth, ro), cam);
+      // A pixel covers up to 2 / 525 / cos(60) = 8 mm of table at the farthest.
+      requireMatches(truth, r, 0.004 + 0.006 * distance, 0.004 * distance);
+    }
+  }
+}
+
+TEST_CASE("Lens distortion undone: a view through a plumb_bob lens gives the same objects") {
+  CameraModel cam = kinect();
+  cam.distortion = {-0.25, 0.1, 0.001, -0.0015, 0.0};  // barrel, as wide-angle depth lenses
+  const auto truth = examplePrisms();
+  for (const Prism& p : truth) REQUIRE(fullyInView(cam, p));
+  const DepthImage depth = renderDepth(cam, truth);  // rays through the distorting lens
+  requireMatches(truth, detectObjects(depth, cam), 0.005, 0.002);
+  // The same frame taken for an ideal pinhole puts the objects elsewhere.
+  CameraModel pinhole = cam;
+  pinhole.distortion = {};
+  const DetectionResult wrong = detectObjects(depth, pinhole);
+  double shift = 0.0;
+  for (const auto& d : wrong.objects) {
+    double nearest = 1e9;
+    for (const auto& p : truth) {
+      nearest =
+          std::min(nearest, (d.centroid - outlineCentroid(groundTruthHull(p.footprint))).norm());
+    }
+    shift = std::max(shift, nearest);
+  }
+  CHECK(shift > 0.01);
+}
+
+TEST_CASE("A far table quantised as a Kinect quantises it yields no phantom objects") {
+  CameraModel cam = kinect();
+  const Eigen::Vector3d target(0.1, 0.0, 0.7);
+  const double off = 60.0 * 3.141592653589793 / 180.0;
+  cam.translation = target + 2.0 * Eigen::Vector3d(0.0, std::cos(off), -std::sin(off));
+  cam.rotation = lookAtRotation(cam.translation, target, {0.0, 1.0, 0.0});
+  cam.max_depth = 6.0;
+  const std::vector<Prism> truth = examplePrisms();
+  DepthImage depth = renderDepth(cam, truth);
+  // Structured light measures disparity in whole steps, correlated over the matching window:
+  // depth z reads c / round(c / z + e) with e one step's noise per 8x8 block, a step being
+  // z^2 / c (2.85 mm at 1 m, 2.6 cm at 3 m, where this view's top rows look).
+  const double c = 1.0 / 0.00285;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.7);
+  std::vector<double> block(static_cast<size_t>((depth.width / 8) * (depth.height / 8)));
+  for (double& e : block) e = noise(rng);
+  int far = 0;
+  for (int v = 0; v < depth.height; ++v) {
+    for (int u = 0; u < depth.width; ++u) {
+      double& z = depth.at(u, v);
+      const double e = block[static_cast<size_t>((v / 8) * (depth.width / 8) + u / 8)];
+      if (z > 0.0) z = c / std::round(c / z + e);
+      far += z > 3.0 ? 1 : 0;
+    }
+  }
+  REQUIRE(far > 10000);
+  const DetectionResult r = detectObjects(depth, cam);
+  requireMatches(truth, r, 0.025, 0.015);
+  // Without the floor growing with depth, the far table's steps stand up as objects.
+  DetectionOptions flat;
+  flat.depth_noise = 0.0;
+  CHECK(detectObjects(depth, cam, flat).objects.size() > truth.size());
 }
