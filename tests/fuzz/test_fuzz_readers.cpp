@@ -18,6 +18,7 @@
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/ConfigurationFile.h"
 #include "cgrasp/perception/Camera.h"
+#include "cgrasp/perception/CameraInfo.h"
 #include "cgrasp/perception/DepthRenderer.h"
 #include "cgrasp/perception/Image.h"
 #include "cgrasp/validity/Scene.h"
@@ -236,6 +237,19 @@ TEST_CASE("fuzz: camera files") {
       [](const std::string& text) { perception::parseCamera(text, "camera.yaml"); }, 3);
   CHECK(s.parsed > 0);
   CHECK(s.rejected > 0);
+  const std::vector<std::string> info = {
+      "image_width: 640\nimage_height: 480\ncamera_name: depth\n"
+      "camera_matrix: {rows: 3, cols: 3, data: [570.3, 0, 319.5, 0, 570.3, 239.5, 0, 0, 1]}\n"
+      "distortion_model: plumb_bob\n"
+      "distortion_coefficients: {rows: 1, cols: 5, data: [-0.2, 0.05, 0.001, 0, 0]}\n"
+      "rectification_matrix: {rows: 3, cols: 3, data: [1, 0, 0, 0, 1, 0, 0, 0, 1]}\n"
+      "projection_matrix: {rows: 3, cols: 4, data: [570, 0, 319.5, 0, 0, 570, 239.5, 0, 0, 0, "
+      "1, 0]}\n"};
+  const FuzzStats i = fuzz(
+      "camera_info", info,
+      [](const std::string& text) { perception::parseCameraInfo(text, "info.yaml"); }, 7);
+  CHECK(i.parsed > 0);
+  CHECK(i.rejected > 0);
 }
 
 TEST_CASE("fuzz: configuration and path JSON") {
@@ -254,7 +268,8 @@ TEST_CASE("fuzz: configuration and path JSON") {
 }
 
 TEST_CASE("fuzz: depth and colour images") {
-  // Small real images as seeds: a rendered 16-bit PGM, a PFM, an ASCII PGM and a PPM.
+  // Small real images as seeds: a rendered 16-bit PGM and PNG, a PFM, an ASCII PGM, a PPM
+  // and a colour PNG (libpng's errors come back by longjmp: mutations exercise that path).
   perception::DepthImage depth(6, 4);
   for (int v = 0; v < 4; ++v)
     for (int u = 0; u < 6; ++u) depth.at(u, v) = 0.8 + 0.01 * u + 0.1 * v;
@@ -262,18 +277,25 @@ TEST_CASE("fuzz: depth and colour images") {
   const std::string pfm_path = std::string(CGRASP_BINARY_DIR) + "/fuzz_seed.pfm";
   perception::writeDepthPgm(pgm_path, depth, 0.001);
   perception::writeDepthPfm(pfm_path, depth);
+  const std::string png_path = std::string(CGRASP_BINARY_DIR) + "/fuzz_seed.png";
+  perception::writeDepthPng(png_path, depth, 0.001);
   const std::vector<std::string> seeds = {readFile(pgm_path), readFile(pfm_path),
+                                          readFile(png_path),
                                           "P2\n# ascii\n3 2\n4000\n0 1000 2500\n1 2 3\n"};
   const FuzzStats s = fuzz(
       "depth image", seeds,
       [](const std::string& bytes) { perception::parseDepthImage(bytes, "depth.pgm", 0.001); }, 5);
   CHECK(s.parsed > 0);
   CHECK(s.rejected > 0);
+  perception::RgbImage rgb(3, 2);
+  rgb.at(1, 1) = {10, 200, 30};
+  const std::string rgb_path = std::string(CGRASP_BINARY_DIR) + "/fuzz_seed_rgb.png";
+  perception::writePng(rgb_path, rgb);
   const std::vector<std::string> colour = {"P6\n2 2\n255\n" + std::string(12, '\x7f'),
-                                           "P3\n2 1\n255\n1 2 3 4 5 6\n"};
+                                           "P3\n2 1\n255\n1 2 3 4 5 6\n", readFile(rgb_path)};
   const FuzzStats c = fuzz(
       "colour image", colour,
-      [](const std::string& bytes) { perception::parsePpm(bytes, "colour.ppm"); }, 6);
+      [](const std::string& bytes) { perception::parseColorImage(bytes, "colour.png"); }, 6);
   CHECK(c.parsed > 0);
   CHECK(c.rejected > 0);
 }
