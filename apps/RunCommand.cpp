@@ -163,7 +163,7 @@ void addRunCommand(CLI::App& app, int* result) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand(
       "run", "The whole operation: detect, choose the target, plan, execute, wait, lift (§11)");
-  cmd->add_option("--depth", o->depth, "Depth frame (16-bit PGM, PFM)")->required();
+  cmd->add_option("--depth", o->depth, "Depth frame (16-bit PNG or PGM, or PFM)")->required();
   cmd->add_option("--camera", o->camera, "Camera file (docs/PERCEPTION.md)")->required();
   cmd->add_option("--arm", o->arm, "Built-in arm name or arm file")->capture_default_str();
   cmd->add_option("--start-kappa", o->start_kappa, "The arm's curvatures now, 1/m")
