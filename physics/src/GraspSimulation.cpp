@@ -101,14 +101,21 @@ Configuration closedGrip(const Arm& arm, const Configuration& grasp, double grip
 
 SimulationResult simulateGrasp(const Scene& scene, const std::vector<Configuration>& path,
                                const SimulationOptions& options) {
+  validateSimulationOptions(options);
+  if (path.empty()) throw InputError("path: no configurations");
+  const Trajectory trajectory =
+      TimeParameterizer(scene.arm, options.ramp).parameterize(path, options.period);
+  return simulateGrasp(scene, path, trajectory, options);
+}
+
+SimulationResult simulateGrasp(const Scene& scene, const std::vector<Configuration>& path,
+                               const Trajectory& trajectory, const SimulationOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   validateSimulationOptions(options);
   if (path.empty()) throw InputError("path: no configurations");
   const int target = scene.targetIndex();
   if (target < 0)
     throw InputError(scene.source + ": target: no object has id '" + scene.target + "'");
-  const TimeParameterizer timer(scene.arm, options.ramp);
-  const Trajectory trajectory = timer.parameterize(path, options.period);
   checkTrajectory(scene.arm, path, trajectory);
 
   MujocoModel model(scene, path, options.physics);

@@ -7,10 +7,9 @@ namespace cgrasp {
 ExecutionReport PhysicsGraspExecutor::execute(const Scene& scene,
                                               const std::vector<Configuration>& path,
                                               const Trajectory& trajectory, double delay) {
-  (void)trajectory;  // simulateGrasp times the path the same way (period and ramp)
   SimulationOptions options = options_;
   options.delay = delay;
-  last_ = simulateGrasp(scene, path, options);
+  last_ = simulateGrasp(scene, path, trajectory, options);
   ExecutionReport report;
   report.follow = last_.execution;
   if (!report.follow.reached()) {

@@ -96,13 +96,21 @@ TEST_CASE("negative control: a wrap that stops short of the object lifts nothing
 TEST_CASE("the wrap holds only when the wait closes it: no grip, no lift") {
   SimulationOptions options;
   options.grip = 0.0;
-  Scene scene = op1().scene;
-  scene.squeeze = 0.0;  // physics does not read squeeze: the path presses as planned
-  const SimulationResult r = simulateGrasp(scene, op1().path, options);
+  const SimulationResult r = simulateGrasp(op1().scene, op1().path, options);
   REQUIRE(r.execution.reached());
-  // The planned squeeze of 1 cm alone gives a weaker grip than the closed wrap.
-  const SimulationResult closed = simulateGrasp(scene, op1().path);
+  // The planned squeeze of 1 cm alone pushes the box instead of gripping it.
+  REQUIRE_FALSE(r.lifted);
+  const SimulationResult closed = simulateGrasp(op1().scene, op1().path);
+  REQUIRE(closed.lifted);
   REQUIRE(closed.max_grip_force > r.max_grip_force);
+}
+
+TEST_CASE("a trajectory timed by the caller is the one simulated") {
+  // Twice as slow a ramp: the run is longer by exactly the trajectory's extra duration.
+  const Trajectory slow = TimeParameterizer(op1().scene.arm, 2.0).parameterize(op1().path, 0.01);
+  const SimulationResult r = simulateGrasp(op1().scene, op1().path, slow, SimulationOptions{});
+  REQUIRE(r.execution.duration == Approx(slow.duration()));
+  REQUIRE(r.sim_time == Approx(slow.duration() + 1.0 + 2.0 + 1.0).margin(0.5));
 }
 
 TEST_CASE("a lift of zero and a longer wait are honoured") {

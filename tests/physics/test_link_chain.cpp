@@ -4,27 +4,16 @@
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
 #include "cgrasp/physics/LinkChain.h"
+#include "validity/RandomScenes.h"
 
 using namespace cgrasp;
 
-namespace {
-Configuration randomConfiguration(const Arm& arm, std::mt19937_64& rng) {
-  Configuration q(arm.sectionCount());
-  for (int i = 0; i < arm.sectionCount(); ++i) {
-    const SectionSpec& s = arm.section(i);
-    q.kappa[i] = std::uniform_real_distribution<double>(s.kappa.min, s.kappa.max)(rng);
-    q.length[i] = std::uniform_real_distribution<double>(s.length.min, s.length.max)(rng);
-  }
-  return q;
-}
-}  // namespace
-
 TEST_CASE("the link chain's section tips are the forward kinematics' tips") {
   const Arm arm = loadArm("octarm");
-  std::mt19937_64 rng(7);
+  std::mt19937 rng(7);
   for (int n : {2, 3, 10, 15}) {
     for (int trial = 0; trial < 200; ++trial) {
-      Configuration q = randomConfiguration(arm, rng);
+      Configuration q = test::randomConfiguration(arm, rng);
       if (trial == 0) q.kappa[0] = 0.0;  // straight: the sinc form, no special case
       const LinkChainPose chain = linkChainPose(q, n);
       const auto vertices = chainVertices(chain);

@@ -79,6 +79,11 @@ void validateSimulationOptions(const SimulationOptions& options);
 SimulationResult simulateGrasp(const Scene& scene, const std::vector<Configuration>& path,
                                const SimulationOptions& options = {});
 
+/// The same along a trajectory already timed from `path` (its period and ramp then rule;
+/// SimulationOptions::period and ramp are not used), checked against the arm before use.
+SimulationResult simulateGrasp(const Scene& scene, const std::vector<Configuration>& path,
+                               const Trajectory& trajectory, const SimulationOptions& options);
+
 /// The grasp with its distal section's circle closed by `grip` metres (its radius less
 /// grip, the curvature kept inside its range): what the wrap squeezes towards.
 Configuration closedGrip(const Arm& arm, const Configuration& grasp, double grip);

@@ -12,8 +12,7 @@ namespace cgrasp {
 class PhysicsGraspExecutor : public GraspExecutor {
  public:
   explicit PhysicsGraspExecutor(SimulationOptions options = {}) : options_(options) {}
-  /// Simulates the sequence; the trajectory is re-timed from `path` exactly as
-  /// `trajectory` was (SimulationOptions::period and ramp should match it).
+  /// Simulates the sequence along `trajectory`, waiting `delay` before the lift.
   ExecutionReport execute(const Scene& scene, const std::vector<Configuration>& path,
                           const Trajectory& trajectory, double delay) override;
   /// The whole simulation of the last execute().
