@@ -8,7 +8,7 @@ packages=(
   libboost-system-dev libompl-dev ompl-demos libfcl-dev libccd-dev liboctomap-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev catch2 libbenchmark-dev
   python3 python3-matplotlib python3-numpy zlib1g-dev libpng-dev
-  libmujoco-dev libqhull-dev
+  libmujoco-dev libqhull-dev chromium
 )
 missing=()
 for p in "${packages[@]}"; do
