@@ -3,6 +3,8 @@
 // the back end can, with Table II's times.
 #include <ompl/util/Console.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -23,7 +25,8 @@ namespace cgrasp::cli {
 
 namespace {
 struct RunOptions {
-  std::string depth, camera, arm = "octarm", target = "largest", udp, scene_out;
+  std::string depth, camera, arm = "octarm", target = "largest", udp, scene_out, frames;
+  double frame_period = 1.0 / 30.0;
   std::vector<double> start_kappa, start_length;
   double wrap = 1.0, squeeze = 0.0, margin = 0.01, delay = 1.0, time = 1.0;
   bool sim = false, physics = false, json = false;
@@ -69,6 +72,18 @@ nlohmann::json resultJson(const RunResult& r) {
                         {"max_tracking_error", r.execution.follow.max_tracking_error},
                         {"summary", r.execution.summary}};
   }
+  if (!r.replans.empty() || r.frames_seen > 0) {
+    nlohmann::json replans = nlohmann::json::array();
+    for (const ReplanEvent& e : r.replans) {
+      replans.push_back({{"time", e.time},
+                         {"frame", e.frame},
+                         {"cause", e.cause},
+                         {"planned", e.planned},
+                         {"path_generation", e.path_generation}});
+    }
+    out["frames_seen"] = r.frames_seen;
+    out["replans"] = replans;
+  }
   const RunTimes& t = r.times;
   out["times"] = {{"object_detection", t.object_detection},
                   {"grasp_generation", t.grasp_generation},
@@ -89,6 +104,31 @@ void printTableTwo(const RunResult& r) {
             << " ms, path generation " << t.path_generation * 1e3 << " ms, execution "
             << std::setprecision(1) << t.execution << " s, delay " << t.delay << " s, lift "
             << t.lift << " s\n";
+  if (r.frames_seen > 0) {
+    std::cout << std::setprecision(2) << r.frames_seen << " new frames seen, " << r.replans.size()
+              << " replans";
+    for (const ReplanEvent& e : r.replans) {
+      std::cout << "; at " << e.time << " s " << e.cause << ", "
+                << (e.planned ? "new path in " : "no path after ") << e.path_generation * 1e3
+                << " ms";
+    }
+    std::cout << '\n';
+  }
+}
+
+/// The depth frames of a folder (PNG, PGM, PFM), in name order.
+std::vector<std::string> frameFiles(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (!fs::is_directory(dir, error)) throw InputError("--frames: " + dir + " is not a folder");
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(dir, error)) {
+    const std::string ext = entry.path().extension().string();
+    if (ext == ".png" || ext == ".pgm" || ext == ".pfm") files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError("--frames: " + dir + " holds no .png, .pgm or .pfm frame");
+  return files;
 }
 
 int runRun(const RunOptions& o) {
@@ -99,8 +139,28 @@ int runRun(const RunOptions& o) {
   if (o.physics) throw InputError("--physics: this cgrasp was built without MuJoCo");
 #endif
   const perception::CameraModel camera = perception::loadCamera(o.camera);
-  RunRequest request(perception::readDepthImage(o.depth, camera.depth_scale), camera,
-                     loadArm(o.arm), Configuration());
+  std::vector<std::string> frames;
+  if (!o.frames.empty()) {
+    frames = frameFiles(o.frames);
+    if (o.physics)
+      throw InputError("--frames: the physics back end cannot replan (use --sim or --udp)");
+    if (!(o.frame_period > 0.0) || !std::isfinite(o.frame_period))
+      throw InputError("--frame-period: expected seconds > 0");
+  }
+  if (o.depth.empty() && frames.empty()) throw InputError("--depth: a depth frame is required");
+  const std::string first = o.depth.empty() ? frames.front() : o.depth;
+  RunRequest request(perception::readDepthImage(first, camera.depth_scale), camera, loadArm(o.arm),
+                     Configuration());
+  if (!frames.empty()) {
+    request.replan.frame_period = o.frame_period;
+    const double scale = camera.depth_scale;
+    request.replan.frames = [frames, scale](
+                                int index, double,
+                                const Configuration&) -> std::optional<perception::DepthImage> {
+      if (index < 0 || static_cast<size_t>(index) >= frames.size()) return std::nullopt;
+      return perception::readDepthImage(frames[static_cast<size_t>(index)], scale);
+    };
+  }
   request.target = TargetChoice::parse(o.target);
   request.wrap = o.wrap;
   request.squeeze = o.squeeze;
@@ -163,7 +223,12 @@ void addRunCommand(CLI::App& app, int* result) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand(
       "run", "The whole operation: detect, choose the target, plan, execute, wait, lift (§11)");
-  cmd->add_option("--depth", o->depth, "Depth frame (16-bit PNG or PGM, or PFM)")->required();
+  cmd->add_option("--depth", o->depth, "Depth frame (16-bit PNG or PGM, or PFM)");
+  cmd->add_option("--frames", o->frames,
+                  "Folder of frames seen while the arm moves, in name order, one per "
+                  "--frame-period (the first is planned on unless --depth): replan on change");
+  cmd->add_option("--frame-period", o->frame_period, "s between the frames of --frames")
+      ->capture_default_str();
   cmd->add_option("--camera", o->camera, "Camera file (docs/PERCEPTION.md)")->required();
   cmd->add_option("--arm", o->arm, "Built-in arm name or arm file")->capture_default_str();
   cmd->add_option("--start-kappa", o->start_kappa, "The arm's curvatures now, 1/m")

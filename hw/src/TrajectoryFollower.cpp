@@ -28,6 +28,8 @@ const char* toString(FollowOutcome outcome) {
       return "tracking_error";
     case FollowOutcome::kNotReached:
       return "not_reached";
+    case FollowOutcome::kHalted:
+      return "halted";
     case FollowOutcome::kInterrupted:
       return "interrupted";
     case FollowOutcome::kHardwareError:
@@ -73,6 +75,7 @@ class TrajectoryFollower::Run {
   FollowReport execute() {
     report_.duration = traj_.duration();
     const Configuration& start = traj_.points.front().q;
+    report_.last_setpoint = start;
     if (!bringUp()) return report_;
     // 1. STOP, then where is the arm?
     if (!sendStop()) return report_;
@@ -134,11 +137,19 @@ class TrajectoryFollower::Run {
                          number(sectionTipDistance(arm_.latestState()->q, traj_.points.back().q)) +
                          " m away)");
       }
+      const Configuration& setpoint = k < n ? traj_.points[k].q : traj_.points.back().q;
+      if (o_.monitor && k < n &&
+          !o_.monitor(traj_.points[k].time, setpoint, arm_.latestState()->q)) {
+        report_.halted_at = traj_.points[k].time;
+        return abort(FollowOutcome::kHalted,
+                     "halted by the monitor at t = " + number(traj_.points[k].time) + " s");
+      }
       ArmCommand& c = arm_.command();
       c.kind = ArmCommand::Kind::kSetpoint;
       c.seq = ++seq_;
       c.time = due_time;
-      c.q = k < n ? traj_.points[k].q : traj_.points.back().q;
+      c.q = setpoint;
+      report_.last_setpoint = setpoint;
       if (first_setpoint_seq_ == 0) first_setpoint_seq_ = c.seq;
       sent_.push_back(c.q);
       if (k + 1 == n) final_seq_ = c.seq;
@@ -182,7 +193,7 @@ class TrajectoryFollower::Run {
   }
 
   bool write() {
-    const HardwareStatus s = arm_.write(now(), traj_.period);
+    const HardwareStatus s = arm_.write(f_.clock_.now(), traj_.period);
     if (!s.isOk()) {
       abort(FollowOutcome::kHardwareError, s.reason());
       return false;
@@ -200,7 +211,9 @@ class TrajectoryFollower::Run {
 
   /// Reads and examines every new STATE; false when the run has ended.
   bool read(bool watch) {
-    const HardwareStatus s = arm_.read(now(), traj_.period);
+    // The arm gets the clock's own time: it may outlive this run (a halt, then another
+    // trajectory), and a simulated arm's time must never run backwards.
+    const HardwareStatus s = arm_.read(f_.clock_.now(), traj_.period);
     if (!s.isOk()) {
       abort(FollowOutcome::kHardwareError, s.reason());
       return false;
@@ -213,7 +226,8 @@ class TrajectoryFollower::Run {
 
   bool examine(const ArmState& st) {
     ++report_.states;
-    last_state_ = st.received;
+    const double received = st.received - origin_;  // on this run's time
+    last_state_ = received;
     report_.final_state = st.q;
     if (st.flags & wire::kFault) {
       abort(FollowOutcome::kFault, "the arm reports FAULT");
@@ -233,14 +247,13 @@ class TrajectoryFollower::Run {
     sum_squares_ += error * error;
     ++tracked_;
     report_.rms_tracking_error = std::sqrt(sum_squares_ / static_cast<double>(tracked_));
-    if (o_.record) report_.recording.push_back({st.received, commanded, st.q, error});
+    if (o_.record) report_.recording.push_back({received, commanded, st.q, error});
     if (error > o_.tracking_limit) {
-      if (above_since_ < 0.0) above_since_ = st.received;
-      if (st.received - above_since_ >= o_.tracking_duration) {
-        abort(FollowOutcome::kTrackingError, "tracking error " + number(error) +
-                                                 " m above the limit " + number(o_.tracking_limit) +
-                                                 " m for " + number(st.received - above_since_) +
-                                                 " s");
+      if (above_since_ < 0.0) above_since_ = received;
+      if (received - above_since_ >= o_.tracking_duration) {
+        abort(FollowOutcome::kTrackingError,
+              "tracking error " + number(error) + " m above the limit " +
+                  number(o_.tracking_limit) + " m for " + number(received - above_since_) + " s");
         return false;
       }
     } else {
@@ -271,7 +284,7 @@ class TrajectoryFollower::Run {
     c.kind = ArmCommand::Kind::kStop;
     c.seq = ++seq_;
     c.time = now();
-    arm_.write(now(), traj_.period);  // best effort: the arm may be why we abort
+    arm_.write(f_.clock_.now(), traj_.period);  // best effort: the arm may be why we abort
     if (arm_.lifecycleState() == LifecycleState::kActive) arm_.deactivate();
     return report_;
   }

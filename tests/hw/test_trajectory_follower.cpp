@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "cgrasp/hw/SimulatedArm.h"
+#include "cgrasp/hw/TimeParameterization.h"
 #include "cgrasp/hw/TrajectoryFollower.h"
 #include "cgrasp/kinematics/ArmFile.h"
 
@@ -238,4 +239,40 @@ TEST_CASE("tip distance is zero for equal configurations and grows with the tip'
   CHECK(sectionTipDistance(a, b) == 0.0);
   b.length[2] += 0.01;  // a straight distal section: its tip moves 1 cm along itself
   CHECK(sectionTipDistance(a, b) == Approx(0.01));
+}
+
+TEST_CASE("follower: a monitor halts the run; the arm, held there, follows a second run") {
+  Configuration a(3), b(3);
+  a.kappa << -1.8, 3.3, -4.0;
+  a.length << 0.30, 0.28, 0.35;
+  b.kappa << -1.8, 3.3, 2.7;
+  b.length << 0.30, 0.28, 0.325;
+  SimulatedArm arm(octarm(), a);
+  SimulatedClock clock;
+  const TimeParameterizer timing(octarm(), 0.5);
+  const Trajectory first = timing.parameterize({a, b}, 0.01);
+  FollowerOptions options;
+  int asked = 0;
+  options.monitor = [&](double t, const Configuration&, const Configuration& measured) {
+    ++asked;
+    CHECK(measured.sections() == 3);
+    return t < 1.25;
+  };
+  const FollowReport halted = TrajectoryFollower(arm, clock, options).follow(first);
+  REQUIRE(halted.outcome == FollowOutcome::kHalted);
+  CHECK(halted.halted_at == Approx(1.25).margin(0.011));
+  // Every setpoint before the halt was sent, none after it.
+  CHECK(static_cast<int>(halted.setpoints) == asked - 1);
+  CHECK(halted.last_setpoint.kappa[2] < -3.0);  // still early in the distal curl
+  // STOP holds the arm where it is: a second later it has not moved on.
+  clock.sleepUntil(clock.now() + 1.0);
+  arm.read(clock.now(), 0.01);
+  const Configuration held = arm.latestState()->q;
+  CHECK(sectionTipDistance(held, halted.final_state) < 1e-3);
+  // A new run from there, on the same arm and clock, is followed to its end.
+  const FollowReport second =
+      TrajectoryFollower(arm, clock).follow(timing.parameterize({held, b}, 0.01));
+  INFO(second.message);
+  REQUIRE(second.reached());
+  CHECK(second.max_tracking_error < 0.03);
 }

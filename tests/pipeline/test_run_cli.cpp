@@ -1,6 +1,8 @@
 // `cgrasp run` as CONVENTIONS.md §11 fixes it: the JSON, the statuses and the exit codes.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -112,4 +114,42 @@ TEST_CASE("run: bad input is exit 2 with one line") {
     REQUIRE(r.err.find(c.fragment) != std::string::npos);
     REQUIRE(r.err.find('\n') == r.err.size() - 1);
   }
+}
+
+TEST_CASE("run --frames replans on the frames render-depth --script wrote") {
+  const std::string frames = uniqueTempFile("cgrasp_frames");  // a unique name for a folder
+  std::remove(frames.c_str());
+  const CliResult rendered = runCli("render-depth --script " + kSource +
+                                        "/data/scenes/replan_target_pushed.yaml --camera " +
+                                        kCamera + " --out " + frames + " --json",
+                                    300);
+  INFO(rendered.err);
+  REQUIRE(rendered.code == 0);
+  REQUIRE(nlohmann::json::parse(rendered.out)["frames"] == 97);
+  const CliResult r = runCli("run --frames " + frames + " --frame-period 0.25 --camera " + kCamera +
+                                 kStart + " --wrap 0.8 --squeeze 0.01 --sim --json",
+                             300);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "grasped");
+  CHECK(j["frames_seen"].get<int>() > 10);
+  REQUIRE(!j["replans"].empty());
+  CHECK(j["replans"][0]["cause"].get<std::string>().find("the target moved") == 0);
+  CHECK(j["replans"][0]["planned"] == true);
+
+  // Bad input: one line, exit 2.
+  for (const std::string& bad :
+       {"run --frames /nonexistent --camera " + kCamera + kStart + " --sim",
+        "run --frames " + frames + " --camera " + kCamera + kStart + " --physics",
+        "run --frames " + frames + " --frame-period 0 --camera " + kCamera + kStart + " --sim",
+        "run --camera " + kCamera + kStart + " --sim",
+        "render-depth --script " + kSource + "/data/scenes/op3_grasp_avoid.yaml --camera " +
+            kCamera + " --out " + frames}) {
+    INFO(bad);
+    const CliResult b = runCli(bad, 120);
+    CHECK(b.code == 2);
+    CHECK(std::count(b.err.begin(), b.err.end(), '\n') == 1);
+  }
+  std::filesystem::remove_all(frames);
 }

@@ -1,6 +1,8 @@
 #include "cgrasp/pipeline/GraspPipeline.h"
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "cgrasp/common/InputError.h"
@@ -8,12 +10,17 @@
 #include "cgrasp/hw/TrajectoryCheck.h"
 #include "cgrasp/perception/ArmMask.h"
 #include "cgrasp/perception/ConvexHull.h"
+#include "cgrasp/validity/CertifiedMotionValidator.h"
+#include "cgrasp/validity/ExactPlanarChecker.h"
+#include "cgrasp/validity/StateValidity.h"
 
 namespace cgrasp {
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+/// Time constants a halted arm is given to come to rest before it is measured.
+constexpr double kSettleTimeConstants = 2.0;
 
 /// The chosen target's index in `objects`, or -1 (reason set).
 int chooseTarget(const TargetChoice& choice, const std::vector<perception::DetectedObject>& objects,
@@ -38,6 +45,121 @@ int chooseTarget(const TargetChoice& choice, const std::vector<perception::Detec
   }
   if (best < 0) *reason = "no detected object has id '" + choice.id + "'";
   return best;
+}
+
+/// The detected object whose centroid is nearest `centroid` within `within` m, or -1.
+int matchTarget(const std::vector<perception::DetectedObject>& objects,
+                const Eigen::Vector2d& centroid, double within) {
+  int best = -1;
+  double nearest = within;
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const double d = (objects[i].centroid - centroid).norm();
+    if (d <= nearest) {
+      nearest = d;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+/// The frame with the arm's body (at `arm`) masked out, detected.
+perception::DetectionResult detectFrame(perception::ObjectDetector& detector,
+                                        const RunRequest& request, perception::DepthImage depth,
+                                        const Configuration& arm, int* masked) {
+  *masked = perception::maskArm(depth, request.camera, request.arm, arm, request.arm_mask_margin);
+  return detector.detect(depth);
+}
+
+std::vector<SceneObject> sceneObjects(const perception::DetectionResult& detection) {
+  std::vector<SceneObject> objects = perception::toSceneObjects(detection);
+  for (size_t i = 0; i < objects.size(); ++i) objects[i].height = detection.objects[i].height;
+  return objects;
+}
+
+/// The planning scene: the target as seen, every other object grown by the margin.
+Scene planningScene(const RunRequest& request, const std::vector<SceneObject>& objects,
+                    size_t target, const Configuration& start) {
+  Scene scene(request.arm);
+  scene.source = "run";
+  scene.start = start;
+  scene.wrap = request.wrap;
+  scene.squeeze = request.squeeze;
+  scene.target = objects[target].id;
+  for (size_t i = 0; i < objects.size(); ++i) {
+    SceneObject o = objects[i];
+    if (i != target && request.obstacle_margin > 0.0) {
+      SceneObject grown =
+          SceneObject::makePolygon(o.id, grownOutline(o.outline(), request.obstacle_margin));
+      grown.height = o.height;
+      o = grown;
+    }
+    scene.objects.push_back(o);
+  }
+  validateScene(scene);
+  return scene;
+}
+
+/// Whether every motion of `path` is certified in `scene` (the exact checker and the
+/// certified motion validator that planning uses; no goal needed).
+bool pathClear(const Scene& scene, const std::vector<Configuration>& path) {
+  auto space = std::make_shared<ContinuumStateSpace>(scene.arm);
+  auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+  auto checker = std::make_shared<ExactPlanarChecker>(scene);
+  si->setStateValidityChecker(std::make_shared<ContinuumValidityChecker>(si, checker));
+  CertifiedMotionOptions motion;
+  if (checker->targetForgiveness() > 0.0)
+    motion.target_forgiveness = std::min(motion.target_forgiveness, checker->targetForgiveness());
+  auto validator = std::make_shared<CertifiedMotionValidator>(si, checker, motion);
+  si->setMotionValidator(validator);
+  si->setup();
+  if (!checker->isValid(path.front())) return false;
+  for (size_t i = 1; i < path.size(); ++i) {
+    if (!validator->certify(path[i - 1], path[i]).valid) return false;
+  }
+  return true;
+}
+
+/// The obstacle of `scene` that blocks `path` (checked one at a time), or "an obstacle".
+std::string blockingObstacle(const Scene& scene, const std::vector<Configuration>& path) {
+  const int target = scene.targetIndex();
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    if (static_cast<int>(i) == target) continue;
+    Scene one = scene;
+    one.objects = {scene.objects[static_cast<size_t>(target)], scene.objects[i]};
+    if (!pathClear(one, path)) return scene.objects[i].id;
+  }
+  return "an obstacle";
+}
+
+std::string millimetres(double metres) {
+  std::ostringstream os;
+  os.precision(3);
+  os << metres * 1000.0 << " mm";
+  return os.str();
+}
+
+/// Plans in `scene`: the plan, its timings, or why not (status and reason set).
+bool planIn(const Scene& scene, const PlanRequest& request, PlanResult* plan, RunTimes* times,
+            RunStatus* status, std::string* reason) {
+  GraspProblem problem(scene);
+  times->grasp_generation =
+      problem.timings().object_circles + problem.timings().grasping_configurations;
+  if (!problem.goal()) {
+    *status = RunStatus::kNotGraspable;
+    *reason = problem.reason();
+    times->path_generation = problem.timings().problem_setup;
+    return false;
+  }
+  *plan = planGrasp(problem, request);
+  const PlanTimings& t = plan->timings;
+  times->path_generation =
+      problem.timings().problem_setup + t.planning + t.simplification + t.verification;
+  if (plan->status != PlanStatus::Exact) {
+    *status = RunStatus::kNoPath;
+    *reason = plan->reason.empty() ? "no certified path in time" : plan->reason;
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -111,24 +233,24 @@ void validateRunRequest(const RunRequest& r) {
 
 RunResult runGrasp(const RunRequest& request, GraspExecutor& executor) {
   validateRunRequest(request);
+  const ReplanOptions& replan = request.replan;
+  if (replan.frames && !executor.canReplan()) {
+    throw InputError("--frames: this back end cannot halt and replan (use --sim or --udp)");
+  }
   RunResult result;
 
   // Object detection, the arm masked out first: its body is never an object.
   Stopwatch detection_clock;
-  perception::DepthImage depth = request.depth;
-  result.masked_pixels = perception::maskArm(depth, request.camera, request.arm, request.start,
-                                             request.arm_mask_margin);
-  result.detection = perception::detectObjects(depth, request.camera, request.detection);
+  perception::ObjectDetector detector(request.camera, request.detection);
+  result.detection =
+      detectFrame(detector, request, request.depth, request.start, &result.masked_pixels);
   result.times.object_detection = detection_clock.seconds();
   if (!result.detection.table.found) {
     result.status = RunStatus::kNoTable;
     result.reason = "no table plane in the frame";
     return result;
   }
-  result.objects = perception::toSceneObjects(result.detection);
-  for (size_t i = 0; i < result.objects.size(); ++i) {
-    result.objects[i].height = result.detection.objects[i].height;
-  }
+  result.objects = sceneObjects(result.detection);
   if (result.objects.empty()) {
     result.status = RunStatus::kNoObject;
     result.reason = "nothing on the table but the arm";
@@ -142,67 +264,200 @@ RunResult runGrasp(const RunRequest& request, GraspExecutor& executor) {
     return result;
   }
   result.target = result.objects[static_cast<size_t>(target)].id;
-
-  // The planning scene: the target as seen, every other object grown by the margin.
-  Scene scene(request.arm);
-  scene.source = "run";
-  scene.start = request.start;
-  scene.wrap = request.wrap;
-  scene.squeeze = request.squeeze;
-  scene.target = result.target;
-  for (size_t i = 0; i < result.objects.size(); ++i) {
-    SceneObject o = result.objects[i];
-    if (static_cast<int>(i) != target && request.obstacle_margin > 0.0) {
-      SceneObject grown =
-          SceneObject::makePolygon(o.id, grownOutline(o.outline(), request.obstacle_margin));
-      grown.height = o.height;
-      o = grown;
-    }
-    scene.objects.push_back(o);
-  }
-  validateScene(scene);
+  Scene scene = planningScene(request, result.objects, static_cast<size_t>(target), request.start);
   result.scene = scene;
 
   // Grasping configurations and the path.
-  GraspProblem problem(scene);
-  result.times.grasp_generation =
-      problem.timings().object_circles + problem.timings().grasping_configurations;
-  if (!problem.goal()) {
-    result.status = RunStatus::kNotGraspable;
-    result.reason = problem.reason();
-    result.times.path_generation = problem.timings().problem_setup;
-    return result;
-  }
-  result.plan = planGrasp(problem, request.plan);
-  const PlanTimings& t = result.plan.timings;
-  result.times.path_generation =
-      problem.timings().problem_setup + t.planning + t.simplification + t.verification;
-  if (result.plan.status != PlanStatus::Exact) {
-    result.status = RunStatus::kNoPath;
-    result.reason = result.plan.reason.empty() ? "no certified path in time" : result.plan.reason;
+  if (!planIn(scene, request.plan, &result.plan, &result.times, &result.status, &result.reason)) {
     return result;
   }
 
   // Execution: only a certified path, timed within the arm's ranges and rates.
-  result.trajectory =
-      TimeParameterizer(request.arm, request.ramp).parameterize(result.plan.path, request.period);
+  const TimeParameterizer timing(request.arm, request.ramp);
+  result.trajectory = timing.parameterize(result.plan.path, request.period);
   checkTrajectory(request.arm, result.plan.path, result.trajectory);
   result.times.execution = result.trajectory.duration();
-  result.execution = executor.execute(scene, result.plan.path, result.trajectory, request.delay);
-  if (!result.execution.follow.reached()) {
-    result.status = RunStatus::kAborted;
-    result.reason = std::string(toString(result.execution.follow.outcome)) + ": " +
-                    result.execution.follow.message;
+  if (!replan.frames) {
+    result.execution = executor.execute(scene, result.plan.path, result.trajectory, request.delay);
+    result.segments.push_back({0.0, result.plan.path, result.trajectory, result.execution.follow});
+    if (!result.execution.follow.reached()) {
+      result.status = RunStatus::kAborted;
+      result.reason = std::string(toString(result.execution.follow.outcome)) + ": " +
+                      result.execution.follow.message;
+      return result;
+    }
+    result.times.delay = result.execution.waited;
+    result.times.lift = result.execution.lift_time;
+    if (result.execution.lifted.has_value()) {
+      result.status = *result.execution.lifted ? RunStatus::kLifted : RunStatus::kNotLifted;
+      if (!*result.execution.lifted) result.reason = result.execution.summary;
+    } else {
+      result.status = RunStatus::kGrasped;
+    }
     return result;
   }
-  result.times.delay = result.execution.waited;
-  result.times.lift = result.execution.lift_time;
-  if (result.execution.lifted.has_value()) {
-    result.status = *result.execution.lifted ? RunStatus::kLifted : RunStatus::kNotLifted;
-    if (!*result.execution.lifted) result.reason = result.execution.summary;
-  } else {
-    result.status = RunStatus::kGrasped;
+
+  // Execution with the camera watching: drive, and on a halt plan again from the held
+  // setpoint in what the newest frame shows.
+  Eigen::Vector2d target_centroid = result.detection.objects[static_cast<size_t>(target)].centroid;
+  SceneObject planned_target = scene.targetObject();
+  double segment_start = 0.0;
+  int last_frame = 0;
+  std::optional<Scene> seen;  // the scene that made the monitor halt
+  std::vector<SceneObject> seen_objects;
+  Eigen::Vector2d seen_centroid = target_centroid;
+  std::string cause;
+  const ExecutedSegment* segment = nullptr;
+  // One new frame, if one is due at `now`: the scene it shows (target matched by its
+  // centroid), or nothing when no frame is due or it gives no evidence to act on.
+  struct Look {
+    Scene scene;
+    std::vector<SceneObject> objects;
+    Eigen::Vector2d centroid;
+  };
+  const auto look = [&](double now, const Configuration& arm) -> std::optional<Look> {
+    const int due = static_cast<int>(std::floor(now / replan.frame_period + 1e-9));
+    if (due <= last_frame) return std::nullopt;
+    last_frame = due;  // frames missed while the monitor worked are skipped, not queued
+    const std::optional<perception::DepthImage> frame = replan.frames(due, now, arm);
+    if (!frame) return std::nullopt;
+    ++result.frames_seen;
+    int masked = 0;
+    const perception::DetectionResult d = detectFrame(detector, request, *frame, arm, &masked);
+    if (!d.table.found) return std::nullopt;  // a bad frame: go on with the last good one
+    const int ti = matchTarget(d.objects, target_centroid, replan.target_match);
+    if (ti < 0) return std::nullopt;  // the target hidden or gone: nothing to act on
+    Look seen_now{Scene(request.arm), sceneObjects(d), d.objects[static_cast<size_t>(ti)].centroid};
+    try {
+      seen_now.scene = planningScene(request, seen_now.objects, static_cast<size_t>(ti), arm);
+    } catch (const InputError&) {
+      return std::nullopt;  // a degenerate outline in this frame: wait for the next
+    }
+    return seen_now;
+  };
+  FollowMonitor monitor = [&](double t, const Configuration& setpoint,
+                              const Configuration& measured) {
+    std::optional<Look> now = look(segment_start + t, measured);
+    if (!now) return true;
+    const double moved = (now->centroid - target_centroid).norm();
+    if (moved > replan.target_tolerance) {
+      cause = "the target moved " + millimetres(moved);
+    } else {
+      // The rest of the path, from where the arm is, among the obstacles as they are now,
+      // with the target as planned (it has not moved beyond the tolerance).
+      Scene check = now->scene;
+      SceneObject kept = planned_target;
+      kept.id = check.target;
+      check.objects[static_cast<size_t>(check.targetIndex())] = kept;
+      std::vector<Configuration> rest{measured, setpoint};
+      for (size_t i = 0; i < segment->path.size(); ++i) {
+        if (segment->trajectory.waypoint_times[i] > t) rest.push_back(segment->path[i]);
+      }
+      if (pathClear(check, rest)) return true;
+      cause = blockingObstacle(check, rest) + " entered the path";
+    }
+    seen = std::move(now->scene);
+    seen_objects = std::move(now->objects);
+    seen_centroid = now->centroid;
+    return false;
+  };
+
+  std::vector<Configuration> path = result.plan.path;
+  Trajectory trajectory = result.trajectory;
+  FollowReport total;
+  for (;;) {
+    result.segments.push_back({segment_start, path, trajectory, FollowReport{}});
+    segment = &result.segments.back();
+    FollowReport follow = executor.drive(trajectory, monitor);
+    result.segments.back().follow = follow;
+    total.setpoints += follow.setpoints;
+    total.states += follow.states;
+    total.max_tracking_error = std::max(total.max_tracking_error, follow.max_tracking_error);
+    total.outcome = follow.outcome;
+    total.message = follow.message;
+    total.final_state = follow.final_state;
+    total.last_setpoint = follow.last_setpoint;
+    total.duration += follow.reached() ? follow.duration : follow.halted_at;
+    result.execution.follow = total;
+    if (follow.reached()) break;
+    if (follow.outcome != FollowOutcome::kHalted) {
+      result.status = RunStatus::kAborted;
+      result.reason = std::string(toString(follow.outcome)) + ": " + follow.message;
+      return result;
+    }
+    // STOP holds the arm where it is, behind its last setpoint (it lags them): give it time
+    // to come to rest, then plan from where it is measured.
+    double lag = 0.0;
+    for (int i = 0; i < request.arm.sectionCount(); ++i)
+      lag = std::max(lag, request.arm.section(i).time_constant);
+    const double settled = executor.hold(kSettleTimeConstants * lag);
+    ReplanEvent event;
+    event.time = segment_start + follow.halted_at;
+    event.settle = settled;
+    event.frame = last_frame;
+    event.cause = cause;
+    segment_start = event.time + settled;
+    const Configuration from = executor.measuredState().value_or(follow.final_state);
+    Scene next = *seen;
+    next.start = from;
+    // No path from here yet (the obstacle may be passing through): hold, keep looking,
+    // and plan again on every new frame, for up to wait_limit.
+    RunTimes times;
+    RunStatus status = RunStatus::kNoPath;
+    PlanResult plan;
+    bool planned = false;
+    double waited = 0.0;
+    const bool allowed = static_cast<int>(result.replans.size()) < replan.max_replans;
+    // While holding, each attempt gets at most a frame period: a newer frame is due then.
+    PlanRequest retry = request.plan;
+    while (allowed) {
+      planned = planIn(next, retry, &plan, &times, &status, &why);
+      retry.time = std::min(request.plan.time, replan.frame_period);
+      event.path_generation += times.path_generation;
+      if (planned || waited >= replan.wait_limit) break;
+      const double step = executor.hold(replan.frame_period);
+      waited += step;
+      segment_start += step;
+      if (std::optional<Look> now = look(segment_start, from)) {
+        next = std::move(now->scene);
+        next.start = from;
+        seen_objects = std::move(now->objects);
+        seen_centroid = now->centroid;
+      }
+    }
+    event.waited = waited;
+    event.planned = planned;
+    result.replans.push_back(event);
+    if (!planned) {
+      result.status = RunStatus::kNoPath;
+      std::ostringstream os;
+      os.precision(3);
+      os << "replanning at t = " << event.time << " s (" << event.cause << "): ";
+      if (!allowed) {
+        os << "more than " << replan.max_replans << " replans";
+      } else {
+        os << why << " (still so after waiting " << waited << " s)";
+      }
+      result.reason = os.str();
+      return result;
+    }
+    scene = next;
+    result.objects = seen_objects;
+    planned_target = scene.targetObject();
+    target_centroid = seen_centroid;
+    result.scene = scene;
+    result.target = scene.target;
+    result.plan = plan;
+    path = plan.path;
+    trajectory = timing.parameterize(path, request.period);
+    checkTrajectory(request.arm, path, trajectory);
+    result.trajectory = trajectory;
   }
+  result.times.execution = total.duration;
+  result.execution.waited = executor.hold(request.delay);
+  result.times.delay = result.execution.waited;
+  result.execution.summary = "reached the grasp and held it";
+  result.status = RunStatus::kGrasped;
   return result;
 }
 

@@ -32,6 +32,19 @@ class GraspExecutor {
   /// Drives `trajectory` (timed from `path`, planned in `scene`), then waits `delay` s.
   virtual ExecutionReport execute(const Scene& scene, const std::vector<Configuration>& path,
                                   const Trajectory& trajectory, double delay) = 0;
+
+  /// Replanning from new frames needs a back end that can be halted mid-way and sent on
+  /// from where it holds: then drive() and hold() stand for execute()'s two halves.
+  virtual bool canReplan() const { return false; }
+  /// Drives `trajectory`, asking `monitor` before every setpoint (TrajectoryFollower.h);
+  /// after a halt the arm holds where it is (§8's STOP). Throws std::logic_error unless
+  /// canReplan().
+  virtual FollowReport drive(const Trajectory& trajectory, const FollowMonitor& monitor);
+  /// Holds the arm where it is for `delay` s; returns the time waited. Throws
+  /// std::logic_error unless canReplan().
+  virtual double hold(double delay);
+  /// The arm's newest measured state (read now), where the back end has one.
+  virtual std::optional<Configuration> measuredState() { return std::nullopt; }
 };
 
 /// An ArmInterface behind the follower: reaches, then holds for the delay on the same clock.
@@ -42,6 +55,10 @@ class ArmGraspExecutor : public GraspExecutor {
       : arm_(arm), clock_(clock), options_(options) {}
   ExecutionReport execute(const Scene& scene, const std::vector<Configuration>& path,
                           const Trajectory& trajectory, double delay) override;
+  bool canReplan() const override { return true; }
+  FollowReport drive(const Trajectory& trajectory, const FollowMonitor& monitor) override;
+  double hold(double delay) override;
+  std::optional<Configuration> measuredState() override;
 
  private:
   ArmInterface& arm_;

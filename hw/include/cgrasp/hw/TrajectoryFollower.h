@@ -11,6 +11,8 @@
 ///    (largest distance between commanded and measured section tips) above the limit for
 ///    `tracking_duration`; the final waypoint not reached `settle_timeout` after the last
 ///    setpoint; requestStop(); a hardware error. Every abort, and the end, sends STOP.
+/// 4. Halt when the `monitor` says so (replanning from new camera frames): STOP, so the
+///    arm holds where it is (§8), and the report says when.
 ///
 /// Every STATE is examined, not only the newest. A tick more than one period behind is
 /// not made up: the follower jumps to the setpoint due now, so the arm never sees the
@@ -18,6 +20,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <future>
 #include <string>
 #include <vector>
@@ -56,6 +59,13 @@ class SimulatedClock : public FollowerClock {
   double time_ = 0.0;
 };
 
+/// Asked before every setpoint with its trajectory time (s), its configuration and the
+/// latest measured state: true sends it, false halts the run there (STOP: the arm holds
+/// where it is). It runs in the follower's thread between ticks, so in real time it
+/// must take well under a control period.
+using FollowMonitor =
+    std::function<bool(double time, const Configuration& setpoint, const Configuration& measured)>;
+
 /// The host watchdog's limits; the defaults are §8's.
 struct FollowerOptions {
   double tracking_limit = 0.05;    ///< m between commanded and measured section tips
@@ -64,6 +74,7 @@ struct FollowerOptions {
   double connect_timeout = 1.0;    ///< s to wait for the first STATE after the first STOP
   double settle_timeout = 5.0;     ///< s after the last setpoint to reach the final waypoint
   bool record = false;             ///< keep every measured state in the report
+  FollowMonitor monitor;           ///< empty: never halt
 };
 
 /// Why a run ended.
@@ -76,6 +87,7 @@ enum class FollowOutcome {
   kTrackingError,  ///< tracking error above the limit for too long
   kNotReached,     ///< the final waypoint was not reached in time
   kInterrupted,    ///< requestStop() (SIGINT, SIGTERM)
+  kHalted,         ///< the monitor halted the run (FollowerOptions::monitor)
   kHardwareError,  ///< a read or write failed
 };
 
@@ -84,7 +96,7 @@ const char* toString(FollowOutcome outcome);
 
 /// One measured state with the setpoint it was compared against.
 struct TrackedState {
-  double time;  ///< follower clock, s since the first setpoint
+  double time;  ///< s since the run began (its first STOP)
   Configuration commanded, measured;
   double error;  ///< m, largest section-tip distance
 };
@@ -92,17 +104,20 @@ struct TrackedState {
 /// What happened during a run.
 struct FollowReport {
   FollowOutcome outcome = FollowOutcome::kReached;
-  std::string message;                  ///< one line: the cause of an abort, with its numbers
-  size_t setpoints = 0;                 ///< SETPOINTs sent
-  size_t late_ticks = 0;                ///< ticks sent more than half a period after they were due
-  size_t skipped_ticks = 0;             ///< ticks dropped because a whole period had passed
-  std::vector<double> lateness;         ///< s after its due time that each tick was sent
-  size_t states = 0;                    ///< STATEs examined
-  double max_tracking_error = 0.0;      ///< m
-  double rms_tracking_error = 0.0;      ///< m
-  double duration = 0.0;                ///< the trajectory's duration, s
-  double elapsed = 0.0;                 ///< from the first setpoint to the final STOP, s
-  Configuration final_state;            ///< the last measured state
+  std::string message;              ///< one line: the cause of an abort, with its numbers
+  size_t setpoints = 0;             ///< SETPOINTs sent
+  size_t late_ticks = 0;            ///< ticks sent more than half a period after they were due
+  size_t skipped_ticks = 0;         ///< ticks dropped because a whole period had passed
+  std::vector<double> lateness;     ///< s after its due time that each tick was sent
+  size_t states = 0;                ///< STATEs examined
+  double max_tracking_error = 0.0;  ///< m
+  double rms_tracking_error = 0.0;  ///< m
+  double duration = 0.0;            ///< the trajectory's duration, s
+  double elapsed = 0.0;             ///< from the first setpoint to the final STOP, s
+  Configuration final_state;        ///< the last measured state
+  /// The last setpoint sent (the path's start when none was).
+  Configuration last_setpoint;
+  double halted_at = 0.0;               ///< trajectory time of the setpoint the monitor refused, s
   std::vector<TrackedState> recording;  ///< with FollowerOptions::record
   bool reached() const { return outcome == FollowOutcome::kReached; }
   /// The q-quantile (0 median, 1 max: q in [0, 1]) of the ticks' lateness, s; 0 if none.

@@ -6,6 +6,14 @@
 /// (GraspExecutor.h); a wait; the lift where the back end can. Every stage's output and
 /// wall-clock time is in the result, and a stage that stops the operation says why.
 ///
+/// With a frame source (RunRequest::replan) the camera keeps looking while the arm moves:
+/// every new frame is detected again (the arm masked at its measured state), and when the
+/// target has moved or an obstacle has entered the path still to go, the follower halts
+/// (STOP: the arm holds where it is) and a new certified plan starts from the measured
+/// state, as the paper's
+/// RAMP adapts its path to what it senses. Replanning needs a back end that can halt
+/// (GraspExecutor::canReplan: the simulated and the real arm).
+///
 /// \code
 ///   cgrasp::RunRequest request{depth, camera, cgrasp::loadArm("octarm"), start};
 ///   cgrasp::SimulatedArm arm(request.arm, start);
@@ -16,6 +24,7 @@
 /// \endcode
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +59,44 @@ struct TargetChoice {
   static TargetChoice parse(const std::string& text);
 };
 
+/// The camera while the arm moves: frame `index` (1, 2, ...), taken `time` s after the
+/// execution began, with the arm measured at `arm`; nullopt when there is no such frame.
+using FrameSource = std::function<std::optional<perception::DepthImage>(int index, double time,
+                                                                        const Configuration& arm)>;
+
+/// Replanning from new frames.
+struct ReplanOptions {
+  FrameSource frames;                ///< empty: the first frame is the only one
+  double frame_period = 1.0 / 30.0;  ///< s between frames (the Kinect's 30 Hz)
+  /// m the target's footprint centroid may move before its grasp is planned again.
+  double target_tolerance = 0.01;
+  /// m: the detected object nearest the target's last centroid, within this, is the target.
+  double target_match = 0.1;
+  int max_replans = 20;  ///< more than this many halts ends the run as no_path
+  /// s a halted arm holds, planning again on every new frame, while no path is found
+  /// (an obstacle passing through); then the run ends as no_path.
+  double wait_limit = 5.0;
+};
+
+/// One halt and the plan that followed it.
+struct ReplanEvent {
+  double time = 0.0;             ///< s after the execution began
+  double settle = 0.0;           ///< s held after the halt for the arm to come to rest
+  int frame = 0;                 ///< the frame that caused it
+  std::string cause;             ///< e.g. "object_2 entered the path", "the target moved 31 mm"
+  double path_generation = 0.0;  ///< s spent planning (every attempt)
+  double waited = 0.0;           ///< s held without a path, looking for one
+  bool planned = false;          ///< false: no certified path from where the arm halted
+};
+
+/// One stretch of the execution, between the start or a halt and the next halt or the end.
+struct ExecutedSegment {
+  double start = 0.0;  ///< s after the execution began
+  std::vector<Configuration> path;
+  Trajectory trajectory;
+  FollowReport follow;
+};
+
 struct RunRequest {
   RunRequest(perception::DepthImage frame, perception::CameraModel camera_model, Arm arm_model,
              Configuration arm_start)
@@ -75,6 +122,7 @@ struct RunRequest {
   double period = 0.01;  ///< s between setpoints
   double ramp = 0.5;     ///< s to reach a rate limit
   double delay = 1.0;    ///< s held at the grasp before the lift (the paper's pause)
+  ReplanOptions replan;  ///< frames seen while the arm moves (none by default)
 };
 
 /// Table II's rows, seconds.
@@ -97,8 +145,12 @@ struct RunResult {
   std::optional<Scene> scene;        ///< what was planned in (obstacles grown)
   PlanResult plan;
   Trajectory trajectory;
-  ExecutionReport execution;
-  RunTimes times;
+  ExecutionReport execution;  ///< with replanning: setpoints and errors over every segment
+  RunTimes times;             ///< the first plan's; replans report their own
+  std::vector<ReplanEvent> replans;
+  /// What was driven: one segment without replanning, one more after every halt.
+  std::vector<ExecutedSegment> segments;
+  int frames_seen = 0;  ///< new frames detected while the arm moved
   bool succeeded() const { return status == RunStatus::kGrasped || status == RunStatus::kLifted; }
 };
 
