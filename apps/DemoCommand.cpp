@@ -1,40 +1,52 @@
-// cgrasp demo: the paper's whole pipeline on the bundled scene (its operation 3): an
-// overhead depth view of the table, object detection, grasping configurations, a
-// certified path around an obstacle, and the timed trajectory sent to the arm (here a
-// CSV file, or a UDP setpoint stream with --udp).
+// cgrasp demo: the paper's whole autonomous operation (its operation 3: grasp and lift an
+// object while avoiding another) on the bundled scene, as `cgrasp run` does it: the
+// overhead Kinect's frame with the arm in view, the arm masked out, the objects detected,
+// the largest taken, its grasping configurations, a certified path around the can, the
+// arm driven there, a wait and the lift, in MuJoCo where cgrasp was built with it.
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 
 #include "CliSupport.h"
 #include "PlanDrawing.h"
 #include "cgrasp/common/InputError.h"
-#include "cgrasp/common/Stopwatch.h"
 #include "cgrasp/demo_data.h"
-#include "cgrasp/hw/TimeParameterization.h"
-#include "cgrasp/hw/TrajectoryFollower.h"
+#include "cgrasp/hw/SimulatedArm.h"
 #include "cgrasp/hw/TrajectorySink.h"
 #include "cgrasp/hw/UdpArm.h"
-#include "cgrasp/kinematics/PlanarKinematics.h"
+#include "cgrasp/perception/ArmMask.h"
 #include "cgrasp/perception/Camera.h"
-#include "cgrasp/perception/ConvexHull.h"
 #include "cgrasp/perception/DepthRenderer.h"
-#include "cgrasp/perception/ObjectDetector.h"
-#include "cgrasp/planners/GraspPlanning.h"
+#include "cgrasp/pipeline/GraspPipeline.h"
+#ifdef CGRASP_HAVE_PHYSICS
+#include "cgrasp/physics/PhysicsGraspExecutor.h"
+#endif
 
 namespace cgrasp::cli {
 
 namespace {
+
 struct DemoOptions {
   std::string svg = "demo.svg";
   std::string trajectory = "demo_trajectory.csv";
   std::string udp;  // host:port
+  bool sim = false;
   long long seed = 1;
   bool json = false;
 };
+
+const char* backEnd(const DemoOptions& o) {
+  if (!o.udp.empty()) return "the arm over UDP";
+  if (o.sim) return "the simulated arm";
+#ifdef CGRASP_HAVE_PHYSICS
+  return "MuJoCo physics";
+#else
+  return "the simulated arm (cgrasp was built without MuJoCo)";
+#endif
+}
 
 int runDemo(const DemoOptions& o) {
   ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o.seed));
@@ -42,114 +54,105 @@ int runDemo(const DemoOptions& o) {
   const Scene truth = parseScene(kDemoSceneYaml, "demo.yaml", ".");
   const perception::CameraModel camera =
       perception::parseCamera(kDemoCameraYaml, "kinect_overhead.yaml");
+  // The bundled frame (data/scenes/op3_depth.png holds it to 1 mm): the objects as 10 cm
+  // prisms and the arm lying on the table at its start, seen by the overhead Kinect.
+  perception::DepthImage depth =
+      perception::renderDepth(camera, perception::extrude(truth.objects, 0.10));
+  perception::drawArm(depth, camera, truth.arm, truth.start);
 
-  // 1. What the overhead Kinect would see: the objects as 10 cm prisms, 2 mm depth noise.
-  perception::RenderOptions render;
-  render.noise_sigma = 0.002;
-  render.dropout = 0.02;
-  const perception::DepthImage depth =
-      perception::renderDepth(camera, perception::extrude(truth.objects, 0.10), render);
-
-  // 2. Object detection, then the scene the planner sees: detected outlines only. The
-  //    target is chosen from the detections by the rule of `cgrasp run --target largest`:
-  //    the largest footprint (the paper's operation 3 grasps the foam box beside a can).
-  const Stopwatch t_detect;
-  const perception::DetectionResult detection = perception::detectObjects(depth, camera, {});
-  const double detect_time = t_detect.seconds();
-  Scene scene(truth.arm);
-  scene.start = truth.start;
-  scene.wrap = truth.wrap;
-  scene.squeeze = truth.squeeze;
-  scene.source = "demo (detected)";
-  scene.objects = perception::toSceneObjects(detection);
-  if (scene.objects.empty()) {
-    std::cerr << "cgrasp: demo: no object detected\n";
-    return kNoSolution;
-  }
-  double largest = -1.0;
-  for (const auto& obj : scene.objects) {
-    const double area = std::abs(perception::signedArea(obj.outline()));
-    if (area > largest) {
-      largest = area;
-      scene.target = obj.id;
-    }
-  }
-
-  // 3-4. Grasping configurations and the path.
-  const Stopwatch t_plan;
-  GraspProblem problem(scene);
-  const PlanResult plan = planGrasp(problem, PlanRequest{});
-  const double plan_time = t_plan.seconds();
-  if (plan.status != PlanStatus::Exact) {
-    std::cerr << "cgrasp: demo: " << plan.reason << '\n';
-    return kNoSolution;
-  }
-
-  // 5. Time parameterisation and execution.
-  const TimeParameterizer timer(scene.arm);
-  const Trajectory trajectory = timer.parameterize(plan.path, 0.01);
-  writeTrajectoryCsv(trajectory, o.trajectory);
+  RunRequest request(depth, camera, truth.arm, truth.start);
+  request.wrap = truth.wrap;
+  request.squeeze = truth.squeeze;
+  std::unique_ptr<ArmInterface> arm;
+  std::unique_ptr<FollowerClock> clock;
+  std::unique_ptr<GraspExecutor> executor;
   if (!o.udp.empty()) {
-    // The arm's controller (`cgrasp arm-sim` or the real box) is driven as `execute` does.
-    UdpArm arm(scene.arm, parseUdpEndpoint(o.udp, "--udp"));
-    const HardwareStatus configured = arm.configure();
+    arm = std::make_unique<UdpArm>(truth.arm, parseUdpEndpoint(o.udp, "--udp"));
+    const HardwareStatus configured = arm->configure();
     if (!configured.isOk()) throw InputError("--udp: " + configured.reason());
-    SteadyClock clock;
-    const FollowReport report = TrajectoryFollower(arm, clock).follow(trajectory);
-    if (!report.reached()) {
-      std::cerr << "cgrasp: demo: execution aborted (" << toString(report.outcome)
-                << "): " << report.message << '\n';
-      return kNoSolution;
+    clock = std::make_unique<SteadyClock>();
+  } else {
+#ifdef CGRASP_HAVE_PHYSICS
+    if (!o.sim) executor = std::make_unique<PhysicsGraspExecutor>();
+#endif
+    if (!executor) {
+      arm = std::make_unique<SimulatedArm>(truth.arm, truth.start);
+      clock = std::make_unique<SimulatedClock>();
     }
   }
+  if (arm) executor = std::make_unique<ArmGraspExecutor>(*arm, *clock);
+  const RunResult result = runGrasp(request, *executor);
 
-  // The picture: what was detected, the grasp circles and the arm along its path.
-  drawPlanFigure(o.svg, scene, plan, "detected objects and the planned path");
-
-  const GraspTimings& g = problem.timings();
+  if (result.plan.status == PlanStatus::Exact && result.scene) {
+    drawPlanFigure(o.svg, *result.scene, result.plan, "detected objects and the planned path");
+    writeTrajectoryCsv(result.trajectory, o.trajectory);
+  }
+  const RunTimes& t = result.times;
   if (o.json) {
-    printJson({{"objects", scene.objects.size()},
-               {"target", scene.target},
-               {"grasp_case", plan.grasp_case},
-               {"waypoints", plan.path.size()},
-               {"execution_time", trajectory.duration()},
-               {"timings",
-                {{"object_detection", detect_time},
-                 {"grasp_generation", g.object_circles + g.grasping_configurations},
-                 {"path_generation", plan_time - g.object_circles - g.grasping_configurations}}},
+    printJson({{"status", toString(result.status)},
+               {"reason", result.reason},
+               {"back_end", backEnd(o)},
+               {"objects", result.objects.size()},
+               {"target", result.target},
+               {"grasp_case", result.plan.grasp_case},
+               {"force_closure", result.plan.force_closure},
+               {"waypoints", result.plan.path.size()},
+               {"times",
+                {{"object_detection", t.object_detection},
+                 {"grasp_generation", t.grasp_generation},
+                 {"path_generation", t.path_generation},
+                 {"execution", t.execution},
+                 {"delay", t.delay},
+                 {"lift", t.lift}}},
                {"svg", o.svg},
                {"trajectory", o.trajectory}});
-    return kSolved;
+    return result.succeeded() ? kSolved : kNoSolution;
   }
-  std::cout << std::fixed << std::setprecision(1);
-  std::cout << "cgrasp demo: the paper's operation (3), grasp an object while avoiding another\n"
-            << "  detected " << scene.objects.size() << " objects in a 640x480 depth view; target "
-            << scene.target << "\n"
-            << "  grasp: case " << plan.grasp_case << ", path of " << plan.path.size()
-            << " waypoints, executed in " << trajectory.duration() << " s\n"
-            << "  times (paper's Table II): object detection " << detect_time * 1e3
-            << " ms, grasp generation " << (g.object_circles + g.grasping_configurations) * 1e3
-            << " ms, path generation "
-            << (plan_time - g.object_circles - g.grasping_configurations) * 1e3 << " ms\n"
-            << "  wrote " << o.svg << " (picture) and " << o.trajectory << " ("
-            << trajectory.points.size() << " setpoints at 100 Hz)\n";
-  return kSolved;
+  std::cout << std::fixed << std::setprecision(1)
+            << "cgrasp demo: the paper's operation (3), grasp and lift an object while avoiding "
+               "another, on "
+            << backEnd(o) << "\n  " << result.objects.size()
+            << " objects detected in a 640x480 depth view with the arm in it ("
+            << result.masked_pixels << " arm pixels masked); target " << result.target << "\n";
+  if (result.plan.status == PlanStatus::Exact) {
+    std::cout << "  grasp: case " << result.plan.grasp_case
+              << (result.plan.force_closure ? " (force closure)" : "") << ", path of "
+              << result.plan.path.size() << " waypoints\n";
+  }
+  // The back end's summary names the outcome itself ("lifted: rise ...").
+  const std::string& summary = result.execution.summary;
+  const std::string status = toString(result.status);
+  std::cout << "  " << (summary.rfind(status, 0) == 0 ? summary : status);
+  if (summary.rfind(status, 0) != 0 && !summary.empty()) std::cout << ": " << summary;
+  if (!result.reason.empty() && result.reason != summary) std::cout << ": " << result.reason;
+  std::cout << "\n  Table II: object detection " << t.object_detection * 1e3
+            << " ms, grasp generation " << std::setprecision(2) << t.grasp_generation * 1e3
+            << " ms, path generation " << t.path_generation * 1e3 << " ms, execution "
+            << std::setprecision(1) << t.execution << " s, delay " << t.delay << " s, lift "
+            << t.lift << " s\n";
+  if (result.plan.status == PlanStatus::Exact) {
+    std::cout << "  wrote " << o.svg << " (picture) and " << o.trajectory << " ("
+              << result.trajectory.points.size() << " setpoints at 100 Hz)\n";
+  }
+  return result.succeeded() ? kSolved : kNoSolution;
 }
 
 void addDemoCommand(CLI::App& app, int* result) {
   auto o = std::make_shared<DemoOptions>();
-  CLI::App* demo =
-      app.add_subcommand("demo", "Detect, grasp, plan and time a trajectory on the bundled scene");
+  CLI::App* demo = app.add_subcommand(
+      "demo", "The whole operation on the bundled scene: detect, plan, drive, wait, lift");
   demo->add_option("--svg", o->svg, "Where to write the picture")->capture_default_str();
   demo->add_option("--trajectory", o->trajectory, "Where to write the timed trajectory (CSV)")
       ->capture_default_str();
-  demo->add_option("--udp", o->udp,
-                   "Also drive the arm whose controller listens at HOST:PORT (§8)");
+  demo->add_option("--udp", o->udp, "Drive the arm whose controller listens at HOST:PORT (§8)");
+  demo->add_flag("--sim", o->sim, "Drive the simulated arm, not physics (no lift)");
   demo->add_option("--seed", o->seed, "Random seed")->capture_default_str();
   demo->add_flag("--json", o->json, "Print JSON");
   bind(demo, result, [o]() { return runDemo(*o); });
 }
+
 const CommandRegistration registration(0, addDemoCommand);
+
 }  // namespace
 
 }  // namespace cgrasp::cli
