@@ -122,3 +122,24 @@ TEST_CASE("run --physics waits, lifts and reports lifted or not_lifted with the 
   REQUIRE(j["execution"]["summary"].get<std::string>().find("lifted") != std::string::npos);
   std::remove(depth.c_str());
 }
+
+TEST_CASE("the README's demo lifts operation 3's box in physics, and so does run on its frame") {
+  const CliResult demo = runCli("demo --json --svg " + uniqueTempFile("cgrasp_demo", ".svg") +
+                                    " --trajectory " + uniqueTempFile("cgrasp_demo", ".csv"),
+                                300);
+  INFO(demo.err);
+  REQUIRE(demo.code == 0);
+  const auto d = nlohmann::json::parse(demo.out);
+  CHECK(d["status"] == "lifted");
+  CHECK(d["back_end"] == "MuJoCo physics");
+  CHECK(d["objects"] == 2);
+  CHECK(d["times"]["lift"].get<double>() == Approx(3.0));
+  const CliResult r = runCli("run --depth " + kScenes + "op3_depth.png --camera " + kScenes +
+                                 "../cameras/kinect_overhead.yaml"
+                                 " --start-kappa -1.8 3.3 -4.0 --start-length 0.30 0.28 0.35"
+                                 " --wrap 0.8 --squeeze 0.01 --physics --json",
+                             300);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(nlohmann::json::parse(r.out)["status"] == "lifted");
+}
