@@ -82,6 +82,8 @@ nlohmann::json resultJson(const RunResult& r) {
                          {"path_generation", e.path_generation}});
     }
     out["frames_seen"] = r.frames_seen;
+    out["frame_check"] = {{"max", r.frame_check_max},
+                          {"mean", r.frames_seen > 0 ? r.frame_check_total / r.frames_seen : 0.0}};
     out["replans"] = replans;
   }
   const RunTimes& t = r.times;
@@ -105,8 +107,9 @@ void printTableTwo(const RunResult& r) {
             << std::setprecision(1) << t.execution << " s, delay " << t.delay << " s, lift "
             << t.lift << " s\n";
   if (r.frames_seen > 0) {
-    std::cout << std::setprecision(2) << r.frames_seen << " new frames seen, " << r.replans.size()
-              << " replans";
+    std::cout << std::setprecision(2) << r.frames_seen << " new frames seen (checked in "
+              << r.frame_check_total / r.frames_seen * 1e3 << " ms each, at most "
+              << r.frame_check_max * 1e3 << " ms), " << r.replans.size() << " replans";
     for (const ReplanEvent& e : r.replans) {
       std::cout << "; at " << e.time << " s " << e.cause << ", "
                 << (e.planned ? "new path in " : "no path after ") << e.path_generation * 1e3

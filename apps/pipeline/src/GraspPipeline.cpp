@@ -335,7 +335,7 @@ RunResult runGrasp(const RunRequest& request, GraspExecutor& executor) {
     }
     return seen_now;
   };
-  FollowMonitor monitor = [&](double t, const Configuration& setpoint,
+  const auto judgeFrame = [&](double t, const Configuration& setpoint,
                               const Configuration& measured) {
     std::optional<Look> now = look(segment_start + t, measured);
     if (!now) return true;
@@ -360,6 +360,18 @@ RunResult runGrasp(const RunRequest& request, GraspExecutor& executor) {
     seen_objects = std::move(now->objects);
     seen_centroid = now->centroid;
     return false;
+  };
+  FollowMonitor monitor = [&](double t, const Configuration& setpoint,
+                              const Configuration& measured) {
+    const Stopwatch watch;
+    const int frames_before = result.frames_seen;
+    const bool go_on = judgeFrame(t, setpoint, measured);
+    if (result.frames_seen > frames_before) {
+      const double spent = watch.seconds();
+      result.frame_check_max = std::max(result.frame_check_max, spent);
+      result.frame_check_total += spent;
+    }
+    return go_on;
   };
 
   std::vector<Configuration> path = result.plan.path;

@@ -151,6 +151,10 @@ struct RunResult {
   /// What was driven: one segment without replanning, one more after every halt.
   std::vector<ExecutedSegment> segments;
   int frames_seen = 0;  ///< new frames detected while the arm moved
+  /// s the follower's monitor spent on one new frame (reading, masking, detecting, the
+  /// rest of the path checked), at most and in all: in real time, ticks wait for it.
+  double frame_check_max = 0.0;
+  double frame_check_total = 0.0;
   bool succeeded() const { return status == RunStatus::kGrasped || status == RunStatus::kLifted; }
 };
 
