@@ -4,6 +4,12 @@ file(READ ${PROJECT_SOURCE_DIR}/data/cameras/kinect_overhead.yaml CGRASP_DEMO_CA
 configure_file(demo_data.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cgrasp/demo_data.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/data/scenes/demo.yaml ${PROJECT_SOURCE_DIR}/data/cameras/kinect_overhead.yaml)
+# The viewer's script and style, compiled in so that every HTML report is one file.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.js CGRASP_VIEWER_JS)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.css CGRASP_VIEWER_CSS)
+configure_file(viewer_assets.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cgrasp/viewer_assets.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.js ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.css)
 
 # The command-line front end, split so each subcommand lives in its own file.
 # Every *Command.cpp registers one subcommand itself; the glob keeps a new one to one file.
