@@ -484,6 +484,20 @@
       grasp_circles: data.grasp ? data.grasp.circles.length : 0,
       ghost: null,
     };
+    // Across the distal section at its middle: inside the tube, and just beyond its edge.
+    const n = q.kappa.length - 1;
+    const mid = advance(tips[n], q.kappa[n], 0.5 * q.length[n]);
+    const normal = [-Math.cos(mid.psi), -Math.sin(mid.psi)];
+    const across = (metres) => {
+      const [au, av] = toPage(mid.x + metres * normal[0], mid.z + metres * normal[1]);
+      return pixelAt(au, av);
+    };
+    const beyond = radii[n] + 4 / view.scale;
+    probe.distal_tube = {
+      radius: radii[n],
+      inside: [across(0.8 * radii[n]), across(-0.8 * radii[n])],
+      outside: [across(beyond), across(-beyond)],
+    };
     if (ghost) {
       const g = sectionTips(ghost);
       probe.ghost = {kappa: ghost.kappa, length: ghost.length, tip: [g[g.length - 1].x, g[g.length - 1].z]};

@@ -203,6 +203,16 @@ TEST_CASE("view: the page's arm is the C++ kinematics of the trajectory, drawn i
     requireArmMatches(p, q);
     requireColour(p["pixel_at_tip"], kGreen, "the distal tip");
     requireColour(p["probe_point"]["pixel"], kBackground, "far from the arm and the objects");
+    if (t == 0.0) {
+      // The distal section in the air at the start: drawn as wide as its tube, no wider.
+      REQUIRE(p["distal_tube"]["radius"].get<double>() == Approx(0.025));
+      for (const auto& pixel : p["distal_tube"]["inside"])
+        requireColour(pixel, kGreen, "in the tube");
+      for (const auto& pixel : p["distal_tube"]["outside"]) {
+        INFO("beyond the tube: " << pixel.dump());
+        CHECK(std::abs(pixel[1].get<int>() - pixel[0].get<int>()) < 40);
+      }
+    }
     REQUIRE(p["ghost"].is_null());
     REQUIRE(p["objects"] == 2);
     REQUIRE(p["grasp_circles"].get<int>() >= 1);
@@ -247,6 +257,27 @@ TEST_CASE("view: measured states are the ghost at the slider's time") {
   const std::string text = readFile(page);
   REQUIRE(text.find("max tracking error") != std::string::npos);
   for (const auto& file : {states, page}) std::remove(file.c_str());
+}
+
+TEST_CASE("view: straight sections (kappa = 0) are exact on the page too") {
+  // Sections 1 and 3 of the OctArm admit 0; the page's sinc must not divide by zero.
+  const std::string plan =
+      writeTempFile("cgrasp_view_straight", ".json",
+                    "[{\"kappa\": [0, 3.5, 0], \"length\": [0.3, 0.3, 0.4]},"
+                    " {\"kappa\": [1e-7, 3.5, -2e-4], \"length\": [0.31, 0.3, 0.41]}]");
+  const std::string page = uniqueTempFile("cgrasp_view_straight", ".html");
+  const CliResult view =
+      runCli("view --scene " + kScene + " --plan " + plan + " --out " + page, 120);
+  INFO(view.err);
+  REQUIRE(view.code == 0);
+  const nlohmann::json start = probe(page, "t=0");
+  requireArmMatches(start, cgrasp::Configuration({0, 3.5, 0}, {0.3, 0.3, 0.4}));
+  REQUIRE(start["tips"][1][0].get<double>() == 0.0);
+  REQUIRE(start["tips"][1][1].get<double>() == 0.3);
+  const nlohmann::json end = probe(page, "t=1e9");
+  requireArmMatches(end, cgrasp::Configuration({1e-7, 3.5, -2e-4}, {0.31, 0.3, 0.41}));
+  requireColour(end["pixel_at_tip"], kGreen, "the distal tip");
+  for (const auto& file : {plan, page}) std::remove(file.c_str());
 }
 
 TEST_CASE("view: the page is one file that fetches nothing") {
