@@ -522,7 +522,7 @@
     drawObjects();
     drawDetected();
     drawGraspCircles();
-    drawTipTrace();
+    if (data.trajectory.length > 1) drawTipTrace();
     const q = configurationAt(trajectory, t);
     const ghost = measured.length > 0 ? configurationAt(measured, t) : null;
     if (ghost) drawGhost(ghost);
@@ -597,7 +597,7 @@
     if (data.objects.some((o) => !o.target)) item({background: OBJECT_FILL, border: '1px solid ' + OBJECT_STROKE}, 'obstacle');
     if (data.detected.length > 0) item({border: '2px dashed ' + DETECTED}, 'detected outline');
     if (data.grasp) item({border: '2px dashed ' + CIRCLE, borderRadius: '50%'}, 'grasp circle' + (data.grasp.circles.length > 1 ? 's' : '') + ', case ' + data.grasp.case);
-    item({borderTop: '2px dotted #7a828c', height: '0'}, 'distal tip over the trajectory');
+    if (data.trajectory.length > 1) item({borderTop: '2px dotted #7a828c', height: '0'}, 'distal tip over the trajectory');
     if (measured.length > 0) item({background: 'rgba(123,63,160,0.35)', borderTop: '2px dashed ' + GHOST}, 'measured state (ghost)');
     if (measured.length > 0) {
       document.getElementById('config-head').innerHTML =
@@ -615,6 +615,7 @@
     }
     slider.disabled = duration <= 0;
     play.disabled = duration <= 0;
+    speed.disabled = duration <= 0;
   }
 
   buildPanel();

@@ -342,6 +342,33 @@ TEST_CASE("run --report: the page shows the detections and the arm where the run
   for (const auto& file : {depth, page}) std::remove(file.c_str());
 }
 
+TEST_CASE("run --report: a run that stops before planning still shows the arm where it is") {
+  const std::string scene = writeTempFile(
+      "cgrasp_report_empty", ".yaml",
+      "arm: octarm\nstart: {kappa: [-1.8, 3.3, -4.0], length: [0.30, 0.28, 0.35]}\n"
+      "target: far\nobjects:\n  - {id: far, circle: {center: [9.0, 9.0], radius: 0.01}}\n");
+  const std::string depth = uniqueTempFile("cgrasp_report_empty", ".pgm");
+  REQUIRE(runCli("render-depth --scene " + scene + " --camera " + kCamera + " --out " + depth +
+                     " --with-arm",
+                 120)
+              .code == 0);
+  const std::string page = uniqueTempFile("cgrasp_report_empty", ".html");
+  const CliResult run = runCli("run --depth " + depth + " --camera " + kCamera +
+                                   " --start-kappa -1.8 3.3 -4.0 --start-length 0.30 0.28 0.35"
+                                   " --sim --report " +
+                                   page,
+                               300);
+  INFO(run.err);
+  REQUIRE(run.code == 1);  // no_object
+  const nlohmann::json p = probe(page, "t=0");
+  REQUIRE(p["duration"].get<double>() == 0.0);
+  REQUIRE(p["detected"] == 0);
+  requireArmMatches(p, cgrasp::Configuration({-1.8, 3.3, -4.0}, {0.30, 0.28, 0.35}));
+  requireColour(p["pixel_at_tip"], kGreen, "the distal tip");
+  REQUIRE(readFile(page).find("no_object") != std::string::npos);
+  for (const auto& file : {scene, depth, page}) std::remove(file.c_str());
+}
+
 TEST_CASE("view: bad input exits 2 with one line naming the file and key") {
   const Op3Files& f = op3();
   const std::string bad_json = writeTempFile("cgrasp_view_bad", ".json", "{\"path\": [");
