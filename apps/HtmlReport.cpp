@@ -26,6 +26,10 @@ nlohmann::json configuration(const Configuration& q, int sections, const std::st
   if (!q.kappa.allFinite() || !q.length.allFinite()) {
     throw InputError("report: " + what + ": non-finite curvature or length");
   }
+  // The page draws the table plane; a spatial configuration would be drawn wrongly.
+  if (q.phi.size() != 0 && !q.phi.isZero(0.0)) {
+    throw InputError("report: " + what + ": phi is not 0: the viewer draws planar arms only");
+  }
   nlohmann::json kappa = nlohmann::json::array(), length = nlohmann::json::array();
   for (int i = 0; i < sections; ++i) {
     kappa.push_back(q.kappa[i]);
@@ -145,7 +149,9 @@ std::vector<TimedConfiguration> timedConfigurations(const Trajectory& trajectory
 
 void writeHtmlReport(std::ostream& out, const ReportContent& content) {
   // Built first: a bad number throws before any of the page is written.
-  const std::string data = scriptSafe(pageData(content).dump());
+  // Ids come from user files: bytes that are not UTF-8 are replaced, not an exception.
+  const std::string data =
+      scriptSafe(pageData(content).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
       << "<title>" << xmlEscape(content.title) << "</title>\n<style>\n"

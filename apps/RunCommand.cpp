@@ -153,6 +153,9 @@ int runRun(const RunOptions& o) {
   const perception::CameraModel camera = perception::loadCamera(o.camera);
   RunRequest request(perception::readDepthImage(o.depth, camera.depth_scale), camera,
                      loadArm(o.arm), Configuration());
+  if (!o.report.empty() && request.arm.isSpatial()) {
+    throw InputError("--report: the viewer draws planar arms only");
+  }
   request.target = TargetChoice::parse(o.target);
   request.wrap = o.wrap;
   request.squeeze = o.squeeze;

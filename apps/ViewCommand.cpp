@@ -208,6 +208,7 @@ int runView(const ViewOptions& o) {
   requireOption(o.ramp, o.ramp > 0.0, "--ramp", "expected seconds > 0");
   ReportContent content(loadScene(o.scene));
   const Arm& arm = content.scene.arm;
+  if (arm.isSpatial()) throw InputError(o.scene + ": arm: the viewer draws planar arms only");
   const int sections = arm.sectionCount();
   const std::string plan_text = readText(o.plan, "plan file");
   const nlohmann::json plan = parseJson(plan_text, o.plan);

@@ -280,6 +280,31 @@ TEST_CASE("view: straight sections (kappa = 0) are exact on the page too") {
   for (const auto& file : {plan, page}) std::remove(file.c_str());
 }
 
+TEST_CASE("view: ids that look like markup stay text on the page") {
+  const std::string scene = writeTempFile(
+      "cgrasp_view_markup", ".yaml",
+      "arm: octarm\nstart: {kappa: [0.0, 3.5, 0.0], length: [0.30, 0.30, 0.40]}\n"
+      "target: \"</script><b>&amp;\"\nobjects:\n"
+      "  - {id: \"</script><b>&amp;\", circle: {center: [0.3, 0.3], radius: 0.05}}\n");
+  const std::string plan = writeTempFile("cgrasp_view_markup", ".json",
+                                         "[{\"kappa\": [0, 3.5, 0], \"length\": [0.3, 0.3, 0.4]}]");
+  const std::string page = uniqueTempFile("cgrasp_view_markup", ".html");
+  const CliResult view = runCli(
+      "view --scene " + scene + " --plan " + plan + " --out " + page + " --title '<i>a & b</i>'",
+      120);
+  INFO(view.err);
+  REQUIRE(view.code == 0);
+  const std::string text = readFile(page);
+  CHECK(text.find("</script><b>") == std::string::npos);
+  // Inside the JSON block only "</" could end the element; the title element is escaped.
+  CHECK(text.find("<title>&lt;i&gt;a &amp; b&lt;/i&gt;</title>") != std::string::npos);
+  // The data block still parses and the script ran to the end.
+  const nlohmann::json p = probe(page, "t=0");
+  REQUIRE(p["objects"] == 1);
+  requireArmMatches(p, cgrasp::Configuration({0, 3.5, 0}, {0.3, 0.3, 0.4}));
+  for (const auto& file : {scene, plan, page}) std::remove(file.c_str());
+}
+
 TEST_CASE("view: the page is one file that fetches nothing") {
   const std::string text = readFile(op3().page);
   REQUIRE(text.find("<script type=\"application/json\" id=\"cgrasp-data\">") != std::string::npos);
