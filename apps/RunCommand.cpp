@@ -150,12 +150,12 @@ int runRun(const RunOptions& o) {
 #ifndef CGRASP_HAVE_PHYSICS
   if (o.physics) throw InputError("--physics: this cgrasp was built without MuJoCo");
 #endif
+  if (!o.report.empty() && loadArm(o.arm).isSpatial()) {
+    throw InputError("--report: the viewer draws planar arms only");
+  }
   const perception::CameraModel camera = perception::loadCamera(o.camera);
   RunRequest request(perception::readDepthImage(o.depth, camera.depth_scale), camera,
                      loadArm(o.arm), Configuration());
-  if (!o.report.empty() && request.arm.isSpatial()) {
-    throw InputError("--report: the viewer draws planar arms only");
-  }
   request.target = TargetChoice::parse(o.target);
   request.wrap = o.wrap;
   request.squeeze = o.squeeze;
