@@ -12,6 +12,7 @@
 
 #include "CliSupport.h"
 #include "PlanDrawing.h"
+#include "RunReport.h"
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/demo_data.h"
 #include "cgrasp/hw/SimulatedArm.h"
@@ -32,6 +33,7 @@ namespace {
 struct DemoOptions {
   std::string svg = "demo.svg";
   std::string trajectory = "demo_trajectory.csv";
+  std::string report = "demo.html";
   std::string udp;  // host:port
   bool sim = false;
   long long seed = 1;
@@ -80,13 +82,16 @@ int runDemo(const DemoOptions& o) {
       clock = std::make_unique<SimulatedClock>();
     }
   }
-  if (arm) executor = std::make_unique<ArmGraspExecutor>(*arm, *clock);
+  FollowerOptions follower;
+  follower.record = true;  // the report's measured ghost
+  if (arm) executor = std::make_unique<ArmGraspExecutor>(*arm, *clock, follower);
   const RunResult result = runGrasp(request, *executor);
 
   if (result.plan.status == PlanStatus::Exact && result.scene) {
     drawPlanFigure(o.svg, *result.scene, result.plan, "detected objects and the planned path");
     writeTrajectoryCsv(result.trajectory, o.trajectory);
   }
+  writeRunReport(o.report, request, result);
   const RunTimes& t = result.times;
   if (o.json) {
     printJson({{"status", toString(result.status)},
@@ -105,7 +110,8 @@ int runDemo(const DemoOptions& o) {
                  {"delay", t.delay},
                  {"lift", t.lift}}},
                {"svg", o.svg},
-               {"trajectory", o.trajectory}});
+               {"trajectory", o.trajectory},
+               {"report", o.report}});
     return result.succeeded() ? kSolved : kNoSolution;
   }
   std::cout << std::fixed << std::setprecision(1)
@@ -131,8 +137,9 @@ int runDemo(const DemoOptions& o) {
             << std::setprecision(1) << t.execution << " s, delay " << t.delay << " s, lift "
             << t.lift << " s\n";
   if (result.plan.status == PlanStatus::Exact) {
-    std::cout << "  wrote " << o.svg << " (picture) and " << o.trajectory << " ("
-              << result.trajectory.points.size() << " setpoints at 100 Hz)\n";
+    std::cout << "  wrote " << o.svg << " (picture), " << o.trajectory << " ("
+              << result.trajectory.points.size() << " setpoints at 100 Hz) and " << o.report
+              << " (open it in a browser: the operation animated)\n";
   }
   return result.succeeded() ? kSolved : kNoSolution;
 }
@@ -143,6 +150,8 @@ void addDemoCommand(CLI::App& app, int* result) {
       "demo", "The whole operation on the bundled scene: detect, plan, drive, wait, lift");
   demo->add_option("--svg", o->svg, "Where to write the picture")->capture_default_str();
   demo->add_option("--trajectory", o->trajectory, "Where to write the timed trajectory (CSV)")
+      ->capture_default_str();
+  demo->add_option("--report", o->report, "Where to write the operation's page (HTML)")
       ->capture_default_str();
   demo->add_option("--udp", o->udp, "Drive the arm whose controller listens at HOST:PORT (§8)");
   demo->add_flag("--sim", o->sim, "Drive the simulated arm, not physics (no lift)");

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "CliSupport.h"
-#include "HtmlReport.h"
+#include "RunReport.h"
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/goals/ObjectCircle.h"
 #include "cgrasp/hw/SimulatedArm.h"
@@ -138,54 +138,6 @@ std::vector<std::string> frameFiles(const std::string& dir) {
 }
 
 /// The --report page: what was detected, planned in, planned and executed.
-void writeRunReport(const std::string& path, const RunRequest& request, const RunResult& r) {
-  Scene scene = r.scene ? *r.scene : Scene(request.arm);
-  if (!r.scene) {
-    // Stopped before planning: show the detections around the arm where it is.
-    scene.start = request.start;
-    scene.objects = r.objects;
-    scene.target = r.target;
-  }
-  ReportContent content(std::move(scene));
-  for (const SceneObject& o : r.objects) {
-    content.detected.push_back({o.id, o.outline(), o.id == r.target});
-  }
-  if (r.plan.status == PlanStatus::Exact) {
-    content.grasp_case = r.plan.grasp_case;
-    content.grasp_circles = r.plan.circles;
-    content.path = r.plan.path;
-    content.waypoint_times = r.trajectory.waypoint_times;
-    content.trajectory = timedConfigurations(r.trajectory);
-  }
-  const std::vector<TrackedState>& recording = r.execution.follow.recording;
-  // The follower's clock starts before streaming; its first recorded state came with the
-  // first setpoint (trajectory time 0), to within a control period.
-  const double origin = recording.empty() ? 0.0 : recording.front().time;
-  for (const TrackedState& s : recording) content.measured.push_back({s.time - origin, s.measured});
-  content.title = std::string("cgrasp run: ") + toString(r.status);
-  auto fact = [&](const char* key, double seconds, double scale, const char* unit) {
-    std::ostringstream v;
-    v << std::fixed << std::setprecision(scale > 1.0 ? 2 : 1) << seconds * scale << unit;
-    content.facts.emplace_back(key, v.str());
-  };
-  content.facts.emplace_back("status", toString(r.status));
-  if (!r.reason.empty()) content.facts.emplace_back("reason", r.reason);
-  if (!r.target.empty()) content.facts.emplace_back("target", r.target);
-  if (r.plan.status == PlanStatus::Exact) {
-    content.facts.emplace_back("grasp case", std::to_string(r.plan.grasp_case));
-  }
-  fact("object detection", r.times.object_detection, 1e3, " ms");
-  fact("grasp generation", r.times.grasp_generation, 1e3, " ms");
-  fact("path generation", r.times.path_generation, 1e3, " ms");
-  fact("execution", r.times.execution, 1.0, " s");
-  fact("delay", r.times.delay, 1.0, " s");
-  fact("lift", r.times.lift, 1.0, " s");
-  if (r.execution.follow.setpoints > 0) {
-    fact("max tracking error", r.execution.follow.max_tracking_error, 1e3, " mm");
-  }
-  writeHtmlReportFile(path, content);
-}
-
 int runRun(const RunOptions& o) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const int backends = (o.sim ? 1 : 0) + (o.physics ? 1 : 0) + (o.udp.empty() ? 0 : 1);

@@ -56,8 +56,18 @@ TEST_CASE("plan --svg and demo --svg write valid XML") {
   CHECK(parseXml(plan_svg) == 0);
   const std::string demo_svg = uniqueTempFile("cgrasp_demo", ".svg");
   const std::string csv = uniqueTempFile("cgrasp_demo", ".csv");
-  const CliResult demo = runCli("demo --svg " + demo_svg + " --trajectory " + csv);
+  const std::string html = uniqueTempFile("cgrasp_demo", ".html");
+  const CliResult demo =
+      runCli("demo --svg " + demo_svg + " --trajectory " + csv + " --report " + html, 300);
   REQUIRE(demo.code == 0);
   CHECK(parseXml(demo_svg) == 0);
-  for (const auto& f : {plan_svg, demo_svg, csv}) std::remove(f.c_str());
+  // The operation's page: one self-contained file, its data block naming the target.
+  std::ifstream page(html);
+  std::stringstream read;
+  read << page.rdbuf();
+  const std::string text = read.str();
+  CHECK(text.find("<!DOCTYPE html>") != std::string::npos);
+  CHECK(text.find("application/json") != std::string::npos);
+  CHECK(text.find("src=\"http") == std::string::npos);
+  for (const auto& f : {plan_svg, demo_svg, csv, html}) std::remove(f.c_str());
 }

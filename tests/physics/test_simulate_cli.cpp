@@ -125,7 +125,8 @@ TEST_CASE("run --physics waits, lifts and reports lifted or not_lifted with the 
 
 TEST_CASE("the README's demo lifts operation 3's box in physics, and so does run on its frame") {
   const CliResult demo = runCli("demo --json --svg " + uniqueTempFile("cgrasp_demo", ".svg") +
-                                    " --trajectory " + uniqueTempFile("cgrasp_demo", ".csv"),
+                                    " --trajectory " + uniqueTempFile("cgrasp_demo", ".csv") +
+                                    " --report " + uniqueTempFile("cgrasp_demo", ".html"),
                                 300);
   INFO(demo.err);
   REQUIRE(demo.code == 0);
