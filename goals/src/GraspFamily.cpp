@@ -56,14 +56,15 @@ bool GraspFamily::sample(std::mt19937_64& rng, GraspConfiguration* out, int max_
   return false;
 }
 
-std::vector<GraspConfiguration> GraspFamily::enumerate(int k, std::uint64_t seed) const {
+std::vector<GraspConfiguration> GraspFamily::enumerate(int k, std::uint64_t seed, int per_pick,
+                                                       int extra) const {
   std::vector<GraspConfiguration> chosen;
   if (cells_.empty() || k <= 0) return chosen;
   // Candidates: the representative, then deterministic uniform samples. Distances are
   // measured on (kappa, length) of all sections, each scaled by its sampled spread.
   std::vector<GraspConfiguration> candidates{representative()};
   std::mt19937_64 rng(seed);
-  const int wanted = 12 * k + 16;
+  const int wanted = std::max(0, per_pick) * k + std::max(0, extra);
   GraspConfiguration g;
   for (int i = 0; i < wanted; ++i) {
     if (sample(rng, &g, 16)) candidates.push_back(g);

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cgrasp/goals/GraspGoal.h"
 #include "cgrasp/state_spaces/ContinuumStateSpace.h"
 
 namespace cgrasp {
@@ -85,18 +86,62 @@ void GraspConnect::freeGoals() {
 void GraspConnect::collectGoals(const ob::State* start) {
   freeGoals();
   const auto* goal = pdef_->getGoal()->as<ob::GoalSampleableRegion>();
-  const unsigned int n = std::min(goal->maxSampleCount(), kMaxGoalSamples);
-  for (unsigned int i = 0; i < n; ++i) {
-    Candidate c;
-    c.state = si_->allocState();
-    // No validity check here: most goals are never tried, and a tried one is checked by
-    // the first motion that ends on it (its wrap, or the straight motion).
-    goal->sampleGoal(c.state);
-    c.distance = si_->distance(start, c.state);
-    goals_.push_back(c);
+  const auto* lazy = dynamic_cast<const GraspGoal*>(goal);
+  if (lazy != nullptr && !lazy->evaluated()) {
+    // A lazy grasp goal: order its slots by where they are; each is evaluated (admitted,
+    // rated) only when the planner reaches it.
+    for (size_t i = 0; i < lazy->slotCount(); ++i) {
+      Candidate c;
+      c.state = si_->cloneState(lazy->slotState(i));
+      c.distance = si_->distance(start, c.state);
+      c.slot = static_cast<long>(i);
+      goals_.push_back(c);
+    }
+  } else {
+    const unsigned int n = std::min(goal->maxSampleCount(), kMaxGoalSamples);
+    for (unsigned int i = 0; i < n; ++i) {
+      Candidate c;
+      c.state = si_->allocState();
+      // No validity check here: most goals are never tried, and a tried one is checked by
+      // the first motion that ends on it (its wrap, or the straight motion).
+      goal->sampleGoal(c.state);
+      c.distance = si_->distance(start, c.state);
+      c.usable = 1;
+      goals_.push_back(c);
+    }
   }
-  std::sort(goals_.begin(), goals_.end(),
-            [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+  std::stable_sort(goals_.begin(), goals_.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+}
+
+bool GraspConnect::usable(Candidate& c, bool decide) {
+  if (c.usable == -1 || (decide && c.usable == 2)) {
+    const auto* lazy = dynamic_cast<const GraspGoal*>(pdef_->getGoal().get());
+    const auto slot = static_cast<size_t>(c.slot);
+    GraspGoal::Membership m = GraspGoal::Membership::None;
+    if (lazy != nullptr) {
+      m = decide ? (lazy->member(slot) != nullptr ? GraspGoal::Membership::Member
+                                                  : GraspGoal::Membership::None)
+                 : lazy->membership(slot);
+    }
+    c.usable = m == GraspGoal::Membership::None ? 0 : m == GraspGoal::Membership::Member ? 1 : 2;
+    if (c.usable != 0) si_->copyState(c.state, lazy->memberState(slot));
+  }
+  return c.usable == 1;
+}
+
+std::vector<size_t> GraspConnect::nearestUsable(size_t n) {
+  // Force-closure members first; a member whose standing depends on whether any
+  // force-closure grasp exists is decided only when too few others are found.
+  std::vector<size_t> out;
+  for (int pass = 0; pass < 2 && (n == 0 || out.size() < n); ++pass) {
+    for (size_t i = 0; i < goals_.size() && (n == 0 || out.size() < n); ++i) {
+      if (pass == 1 && goals_[i].usable != 2) continue;
+      if (usable(goals_[i], pass == 1)) out.push_back(i);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 bool GraspConnect::preGraspIsValid(const Candidate& goal, PreGrasp& pre, double curl,
@@ -149,9 +194,11 @@ ob::PlannerStatus GraspConnect::search(const ob::State* start,
   // The goal tree grows from each goal's approach end; the end a path reaches says which
   // goal it serves.
   auto roots = std::make_shared<ob::GoalStates>(si_);
-  for (auto& g : goals_) {
+  const std::vector<size_t> members = nearestUsable(0);
+  if (members.empty()) return ob::PlannerStatus::INVALID_GOAL;
+  for (size_t i : members) {
     if (ptc) return ob::PlannerStatus::TIMEOUT;
-    roots->addState(approachEnd(g));
+    roots->addState(approachEnd(goals_[i]));
   }
   auto problem = std::make_shared<ob::ProblemDefinition>(si_);
   problem->addStartState(start);
@@ -172,7 +219,7 @@ ob::PlannerStatus GraspConnect::search(const ob::State* start,
     }
   }
   std::vector<const ob::State*> states(path.getStates().begin(), path.getStates().end());
-  const Candidate& goal = goals_[root];
+  const Candidate& goal = goals_[members[root]];
   // The tree holds a copy of the root: end on the candidate's own state.
   states.back() = goal.approach.wrap == 1 ? goal.approach.state : goal.state;
   addSolution(states, goal);
@@ -210,12 +257,18 @@ ob::PlannerStatus GraspConnect::solve(const ob::PlannerTerminationCondition& ptc
   collectGoals(start);
   if (goals_.empty()) return ob::PlannerStatus::INVALID_GOAL;
 
-  // 1. To the nearest goals.
-  const size_t direct = std::min<size_t>(direct_attempts_, goals_.size());
+  // 1. To the nearest goals (a lazy goal's slots are evaluated as they are reached).
   ob::State* tuck = si_->allocState();
   bool reached = false;
-  for (size_t i = 0; i < direct && !ptc && !reached; ++i)
-    reached = reachDirectly(start, goals_[i], tuck);
+  size_t tried = 0;
+  for (int pass = 0; pass < 2 && !reached; ++pass) {  // undecided members last
+    for (size_t i = 0; i < goals_.size() && tried < direct_attempts_ && !ptc && !reached; ++i) {
+      if (pass == 1 && goals_[i].usable != 2) continue;
+      if (!usable(goals_[i], pass == 1)) continue;
+      ++tried;
+      reached = reachDirectly(start, goals_[i], tuck);
+    }
+  }
   si_->freeState(tuck);
   if (reached) {
     last_phase_ = 1;
@@ -225,10 +278,10 @@ ob::PlannerStatus GraspConnect::solve(const ob::PlannerTerminationCondition& ptc
   // 2. One via configuration, near the midpoint towards one of the nearest goals.
   ob::State* via = si_->allocState();
   ob::State* mid = si_->allocState();
-  const size_t near = std::max<size_t>(1, std::min<size_t>(4, goals_.size()));
+  const std::vector<size_t> near = nearestUsable(4);
   bool found = false;
-  for (unsigned int k = 0; k < via_attempts_ && !ptc && !found; ++k) {
-    Candidate& g = goals_[k % near];
+  for (unsigned int k = 0; k < via_attempts_ && !near.empty() && !ptc && !found; ++k) {
+    Candidate& g = goals_[near[k % near.size()]];
     const ob::State* end = approachEnd(g);
     si_->getStateSpace()->interpolate(start, end, 0.5, mid);
     const double spread = si_->distance(start, end) * (0.25 + 0.75 * (k + 1.0) / via_attempts_);

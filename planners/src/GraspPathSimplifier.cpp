@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "cgrasp/goals/GraspGoal.h"
+
 namespace cgrasp {
 
 namespace ob = ompl::base;
@@ -62,16 +64,25 @@ void pullWaypoints(og::PathGeometric& path, unsigned int rounds) {
 }
 
 // Replaces the tail after some waypoint by the straight motion to a goal configuration
-// when that is shorter than the rest of the path.
+// when that is shorter than the rest of the path. A lazy GraspGoal offers its slots: each
+// is evaluated only when it would shorten the path.
 bool retarget(og::PathGeometric& path, const ob::GoalSampleableRegion& goal, unsigned int tries) {
   const ob::SpaceInformationPtr& si = path.getSpaceInformation();
   std::vector<ob::State*>& states = path.getStates();
-  const unsigned int n = std::min(goal.maxSampleCount(), 1024U);
-  std::vector<ob::State*> goals;
-  for (unsigned int k = 0; k < n; ++k) {
-    ob::State* g = si->allocState();
-    goal.sampleGoal(g);
-    goals.push_back(g);
+  const auto* lazy = dynamic_cast<const GraspGoal*>(&goal);
+  // Candidates: (state to measure from, slot or -1).
+  std::vector<std::pair<ob::State*, long>> goals;
+  if (lazy != nullptr && !lazy->evaluated()) {
+    for (size_t k = 0; k < lazy->slotCount(); ++k) {
+      goals.emplace_back(si->cloneState(lazy->slotState(k)), static_cast<long>(k));
+    }
+  } else {
+    const unsigned int n = std::min(goal.maxSampleCount(), 1024U);
+    for (unsigned int k = 0; k < n; ++k) {
+      ob::State* g = si->allocState();
+      goal.sampleGoal(g);
+      goals.emplace_back(g, -1);
+    }
   }
   // Suffix lengths: remaining[i] is the length from waypoint i to the end.
   std::vector<double> remaining(states.size(), 0.0);
@@ -80,22 +91,33 @@ bool retarget(og::PathGeometric& path, const ob::GoalSampleableRegion& goal, uns
   }
   bool changed = false;
   for (size_t i = 0; i + 1 < states.size() && !changed; ++i) {
-    std::vector<std::pair<double, ob::State*>> order;
-    for (ob::State* g : goals) order.emplace_back(si->distance(states[i], g), g);
+    std::vector<std::pair<double, size_t>> order;
+    for (size_t k = 0; k < goals.size(); ++k) {
+      order.emplace_back(si->distance(states[i], goals[k].first), k);
+    }
     std::sort(order.begin(), order.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (size_t k = 0; k < order.size() && k < tries; ++k) {
+    for (size_t k = 0, tried = 0; k < order.size() && tried < tries; ++k) {
       if (order[k].first >= remaining[i] * (1.0 - 1e-9)) break;  // no shorter
-      if (si->isValid(order[k].second) && si->checkMotion(states[i], order[k].second)) {
+      auto& [g, slot] = goals[order[k].second];
+      if (slot >= 0) {
+        // A slot's member may be a replacement draw near its spread configuration.
+        if (lazy->member(static_cast<size_t>(slot)) == nullptr) continue;
+        si->copyState(g, lazy->memberState(static_cast<size_t>(slot)));
+        slot = -1;
+        if (si->distance(states[i], g) >= remaining[i] * (1.0 - 1e-9)) continue;
+      }
+      ++tried;
+      if (si->isValid(g) && si->checkMotion(states[i], g)) {
         for (size_t j = i + 1; j < states.size(); ++j) si->freeState(states[j]);
         states.resize(i + 1);
-        states.push_back(si->cloneState(order[k].second));
+        states.push_back(si->cloneState(g));
         changed = true;
         break;
       }
     }
   }
-  for (ob::State* g : goals) si->freeState(g);
+  for (auto& g : goals) si->freeState(g.first);
   return changed;
 }
 }  // namespace

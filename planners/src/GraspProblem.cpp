@@ -8,6 +8,7 @@
 #include "cgrasp/goals/ObjectCircle.h"
 #include "cgrasp/validity/ExactPlanarChecker.h"
 #include "cgrasp/validity/FclChecker.h"
+#include "cgrasp/validity/PlanarGeometry.h"
 #include "cgrasp/validity/StateValidity.h"
 
 namespace cgrasp {
@@ -39,8 +40,45 @@ GraspCircles graspCircles(const SceneObject& target, double offset) {
   return out;
 }
 
+namespace {
+
+bool sameRange(const Range& a, const Range& b) {
+  return a.min == b.min && a.max == b.max;
+}
+
+bool sameArm(const Arm& a, const Arm& b) {
+  if (a.name() != b.name() || a.sectionCount() != b.sectionCount()) return false;
+  for (int i = 0; i < a.sectionCount(); ++i) {
+    const SectionSpec &x = a.section(i), &y = b.section(i);
+    if (!sameRange(x.kappa, y.kappa) || !sameRange(x.length, y.length) || x.radius != y.radius ||
+        x.phi.has_value() != y.phi.has_value() || (x.phi && !sameRange(*x.phi, *y.phi)) ||
+        x.coupled_limits != y.coupled_limits)
+      return false;
+  }
+  return true;
+}
+
+bool sameObject(const SceneObject& a, const SceneObject& b) {
+  return a.id == b.id && a.kind == b.kind && a.polygon == b.polygon && a.center == b.center &&
+         a.radius == b.radius && a.size == b.size && a.yaw == b.yaw && a.height == b.height &&
+         a.mass == b.mass && a.friction == b.friction;
+}
+
+bool sameConfiguration(const Configuration& a, const Configuration& b) {
+  return a.kappa == b.kappa && a.length == b.length && a.phi == b.phi;
+}
+
+Box2 boundsBox(const SceneObject& o) {
+  const auto [lo, hi] = o.bounds();
+  Box2 b;
+  b.extend(lo);
+  b.extend(hi);
+  return b;
+}
+}  // namespace
+
 GraspProblem::GraspProblem(Scene scene, const GraspProblemOptions& options)
-    : scene_(std::move(scene)) {
+    : scene_(std::move(scene)), options_(options) {
   validateScene(scene_);
   const Arm& arm = scene_.arm;
   const SceneObject& target = scene_.targetObject();
@@ -62,16 +100,44 @@ GraspProblem::GraspProblem(Scene scene, const GraspProblemOptions& options)
 
   stopwatch.restart();
   space_ = std::make_shared<ContinuumStateSpace>(arm);
-  if (options.checker == CheckerKind::Fcl) {
-    checker_ = std::make_shared<FclChecker>(scene_, FclCheckerOptions{options.capsule_excess});
+  setup_ = std::make_shared<og::SimpleSetup>(space_);
+  installChecker();
+  installStart();
+  for (const auto& set : sets_) {
+    for (const auto& report : set.cases) {
+      for (const auto& family : report.families) analytic_count_ += family->empty() ? 0 : 1;
+    }
+  }
+  bool any_analytic = false;
+  for (const auto& set : sets_) any_analytic = any_analytic || set.anyFeasible();
+  if (!any_analytic) {
+    std::ostringstream why;
+    why << "no grasping configuration reaches target '" << scene_.target << "':";
+    for (const auto& set : sets_) {
+      for (const auto& report : set.cases)
+        why << " case " << report.grasp_case << ": " << report.reason << ";";
+    }
+    analytic_reason_ = why.str();
+  } else {
+    // Lazy: the goal's grasps are admitted (and rated) when a planner first needs them.
+    GraspGoal::Options goal_options = goalOptions();
+    goal_options.lazy = true;
+    goal_ = std::make_shared<GraspGoal>(setup_->getSpaceInformation(), sets_, goal_options);
+    setup_->setGoal(goal_);
+  }
+  timings_.problem_setup = stopwatch.seconds();
+}
+
+void GraspProblem::installChecker() {
+  if (options_.checker == CheckerKind::Fcl) {
+    checker_ = std::make_shared<FclChecker>(scene_, FclCheckerOptions{options_.capsule_excess});
   } else {
     checker_ = std::make_shared<ExactPlanarChecker>(scene_);
   }
-  if (options.count_checks) {
+  if (options_.count_checks) {
     counter_ = std::make_shared<CountingChecker>(checker_);
     checker_ = counter_;
   }
-  setup_ = std::make_shared<og::SimpleSetup>(space_);
   const ob::SpaceInformationPtr& si = setup_->getSpaceInformation();
   setup_->setStateValidityChecker(std::make_shared<ContinuumValidityChecker>(si, checker_));
   CertifiedMotionOptions motion;
@@ -80,60 +146,144 @@ GraspProblem::GraspProblem(Scene scene, const GraspProblemOptions& options)
           ? std::min(motion.target_forgiveness, checker_->targetForgiveness())
           : motion.target_forgiveness;
   si->setMotionValidator(std::make_shared<CertifiedMotionValidator>(si, checker_, motion));
+}
+
+void GraspProblem::installStart() {
   ob::ScopedState<> start(space_);
   space_->setConfiguration(start.get(), scene_.start);
+  setup_->clearStartStates();
   setup_->setStartState(start);
   start_valid_ = checker_->isValid(scene_.start);
+  start_reason_.clear();
+  if (!start_valid_) {
+    Evaluation e;
+    checker_->evaluate(scene_.start, &e);
+    std::ostringstream why;
+    why << "the start configuration is not valid (hits:";
+    for (const auto& h : e.hitNames(scene_)) why << " " << h;
+    why << ")";
+    start_reason_ = why.str();
+  }
+}
 
+GraspGoal::Options GraspProblem::goalOptions() const {
   // The goal keeps only grasping configurations the scene leaves free: the analysis
   // ignores other objects and whether other sections cross the target (CONVENTIONS §4).
-  for (const auto& set : sets_) {
-    for (const auto& report : set.cases) {
-      for (const auto& family : report.families) analytic_count_ += family->empty() ? 0 : 1;
-    }
-  }
-  GraspGoal::Options goal_options = options.goal;
+  GraspGoal::Options goal_options = options_.goal;
   const CollisionCheckerPtr checker = checker_;
   goal_options.admit = [checker](const GraspConfiguration& g) { return checker->isValid(g.q); };
-  goal_options.oversample = options.candidates_per_family;
+  goal_options.oversample = options_.candidates_per_family;
   // Rated against the target as the scene gives it (outline, friction, squeeze); only
-  // the admitted configurations are rated, a few dozen, so set-up stays cheap.
-  ForceClosureOptions rating = options.force_closure;
+  // the grasps a planner asks for are rated.
+  ForceClosureOptions rating = options_.force_closure;
   rating.epsilon_only_if_needed = true;  // the goal needs the verdict and the quality only
-  goal_options.rate = [arm, target, squeeze = scene_.squeeze,
+  goal_options.rate = [arm = scene_.arm, target = scene_.targetObject(), squeeze = scene_.squeeze,
                        fc = rating](const GraspConfiguration& g) {
     const GraspQuality quality = evaluateGrasp(arm, g.q, target, squeeze, fc);
     return GraspRating{quality.force_closure, quality.quality};
   };
+  return goal_options;
+}
+
+bool GraspProblem::feasible() const {
+  return start_valid_ && goal_ != nullptr && goal_->anyMember();
+}
+
+const std::string& GraspProblem::reason() const {
   std::ostringstream why;
-  if (!start_valid_) {
-    Evaluation e;
-    checker_->evaluate(scene_.start, &e);
-    why << "the start configuration is not valid (hits:";
-    for (const auto& h : e.hitNames(scene_)) why << " " << h;
-    why << ")";
-  }
-  bool any_analytic = false;
-  for (const auto& set : sets_) any_analytic = any_analytic || set.anyFeasible();
-  if (!any_analytic) {
+  why << start_reason_;
+  if (!analytic_reason_.empty()) {
     if (!why.str().empty()) why << "; ";
-    why << "no grasping configuration reaches target '" << scene_.target << "':";
-    for (const auto& set : sets_) {
-      for (const auto& report : set.cases)
-        why << " case " << report.grasp_case << ": " << report.reason << ";";
-    }
-  } else {
-    try {
-      goal_ = std::make_shared<GraspGoal>(si, sets_, goal_options);
-    } catch (const InputError&) {
-      if (!why.str().empty()) why << "; ";
-      why << "every grasping configuration of target '" << scene_.target
-          << "' collides with the scene";
-    }
+    why << analytic_reason_;
+  } else if (goal_ && !goal_->anyMember()) {
+    if (!why.str().empty()) why << "; ";
+    why << "every grasping configuration of target '" << scene_.target
+        << "' collides with the scene";
   }
   reason_ = why.str();
-  if (goal_) setup_->setGoal(goal_);
-  timings_.problem_setup = stopwatch.seconds();
+  return reason_;
+}
+
+GraspProblemUpdate GraspProblem::update(Scene scene) {
+  Stopwatch stopwatch;
+  validateScene(scene);
+  GraspProblemUpdate report;
+  const int old_target = scene_.targetIndex(), new_target = scene.targetIndex();
+  if (!sameArm(scene.arm, scene_.arm) || scene.wrap != scene_.wrap ||
+      scene.squeeze != scene_.squeeze || scene.target != scene_.target ||
+      !sameObject(scene.objects[static_cast<size_t>(new_target)],
+                  scene_.objects[static_cast<size_t>(old_target)])) {
+    *this = GraspProblem(std::move(scene), options_);
+    report.rebuilt = true;
+    timings_.update = stopwatch.seconds();
+    return report;
+  }
+  // Which outlines changed: their old and new boxes bound where verdicts may change.
+  std::vector<Box2> changed;
+  auto note = [&](const SceneObject& o) {
+    changed.push_back(boundsBox(o));
+    if (report.changed_objects.empty() || report.changed_objects.back() != o.id)
+      report.changed_objects.push_back(o.id);
+  };
+  for (const auto& o : scene_.objects) {
+    const int k = scene.objectIndex(o.id);
+    if (k < 0 || !sameObject(o, scene.objects[static_cast<size_t>(k)])) note(o);
+  }
+  for (const auto& o : scene.objects) {
+    const int k = scene_.objectIndex(o.id);
+    if (k < 0 || !sameObject(o, scene_.objects[static_cast<size_t>(k)])) note(o);
+  }
+  report.start_changed = !sameConfiguration(scene.start, scene_.start);
+  const bool table_changed = scene.table_friction != scene_.table_friction;
+  scene_ = std::move(scene);
+  if (!changed.empty() || table_changed) {
+    installChecker();
+    if (goal_) {
+      GraspGoal::Options fresh = goalOptions();
+      // A verdict holds when the grasp's tubes (backbone boxes grown by the largest tube
+      // radius and a millimetre for FCL's capsules) stay clear of every changed box.
+      double reach = 0.0;
+      for (const auto& section : scene_.arm.sections()) reach = std::max(reach, section.radius);
+      reach += options_.capsule_excess + 1e-3;
+      const int n = scene_.arm.sectionCount();
+      auto unchanged = [changed, reach, n](const GraspConfiguration& g) {
+        if (g.q.sections() != n || n > 8) return false;
+        Arc arcs[8];
+        Box2 boxes[8];
+        ExactPlanarChecker::sectionArcs(g.q, arcs, boxes);
+        for (int i = 0; i < n; ++i) {
+          const Box2 grown = boxes[i].inflated(reach);
+          for (const Box2& b : changed) {
+            if (grown.overlaps(b)) return false;
+          }
+        }
+        return true;
+      };
+      using Predicate = std::function<bool(const GraspConfiguration&)>;
+      goal_->readmit(fresh.admit, scene_.arm.isSpatial() ? Predicate{} : Predicate(unchanged));
+    }
+    installStart();
+  } else if (report.start_changed) {
+    installStart();
+  }
+  setup_->clear();
+  timings_.update = stopwatch.seconds();
+  return report;
+}
+
+void GraspProblem::setStart(const Configuration& start) {
+  Scene next = scene_;
+  next.start = start;
+  update(std::move(next));
+}
+
+GraspProblemUpdate GraspProblem::moveObject(const std::string& id, const SceneObject& moved) {
+  const int k = scene_.objectIndex(id);
+  if (k < 0) throw InputError(scene_.source + ": objects: no object with id '" + id + "'");
+  Scene next = scene_;
+  next.objects[static_cast<size_t>(k)] = moved;
+  next.objects[static_cast<size_t>(k)].id = id;
+  return update(std::move(next));
 }
 
 std::vector<int> GraspProblem::freeCases() const {

@@ -73,7 +73,13 @@ class GraspFamily {
   /// Up to k configurations spread over the family (farthest-point selection among
   /// deterministic samples, the representative first); fewer only if the family has
   /// fewer distinct configurations to offer (one, for a point family).
-  std::vector<GraspConfiguration> enumerate(int k, std::uint64_t seed = 1) const;
+  std::vector<GraspConfiguration> enumerate(int k, std::uint64_t seed = 1) const {
+    return enumerate(k, seed, 12, 16);
+  }
+  /// The same selection among `per_pick` x k + `extra` deterministic samples (the default
+  /// above uses 12 and 16; fewer is cheaper and spreads a little less evenly).
+  std::vector<GraspConfiguration> enumerate(int k, std::uint64_t seed, int per_pick,
+                                            int extra) const;
 
  protected:
   explicit GraspFamily(int grasp_case) : case_(grasp_case) {}

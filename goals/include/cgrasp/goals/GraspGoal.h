@@ -1,21 +1,33 @@
 /// \file GraspGoal.h
-/// The planner's goal (paper, Sec. V: the path to a grasping configuration): a finite,
-/// precomputed set of grasping configurations as an OMPL GoalSampleableRegion.
+/// The planner's goal (paper, Sec. V: the path to a grasping configuration): a finite set
+/// of grasping configurations as an OMPL GoalSampleableRegion, defined up front and
+/// evaluated on demand.
 ///
-/// The goal region is the union of closed balls, in the ContinuumStateSpace metric, of
-/// radius threshold() around N stored grasping configurations spread over every feasible
-/// case and every family of the given grasp sets (GraspFamily::enumerate, deterministic
-/// for a seed). distanceGoal is the exact distance to the stored set (a linear scan),
-/// hence a lower bound on the distance to every point of the region plus the threshold,
-/// and isSatisfied(s) is exactly distanceGoal(s) <= threshold(). maxSampleCount is the
-/// true number of stored configurations: BIT* pulls them all at set-up and informed
-/// samplers allocate that many states. sampleGoal walks the stored set round-robin with
-/// an atomic index, so PRM's goal thread and parallel planners may call it concurrently.
+/// The set. The count is spread evenly over every feasible (grasp set, case), then over
+/// that case's families; each family contributes `share` *slots*, its spread
+/// (GraspFamily::enumerate, deterministic for a seed). A slot's member is its spread
+/// configuration when `admit` accepts it, else the first of up to `oversample` uniform
+/// draws of the family (a stream seeded by the slot) that `admit` accepts, else none. With
+/// a `rate` function and `prefer_force_closure`, the goal is the force-closure members when
+/// there is any, otherwise every member (CONVENTIONS.md §10). The set is a function of the
+/// sets and options alone: the order in which slots are evaluated never changes it.
 ///
-/// With a `rate` function (e.g. force closure and quality, ForceClosure.h) every admitted
-/// configuration is rated, and with `prefer_force_closure` the goal keeps only the
-/// force-closure ones, best quality first (so the round-robin starts with the best), when
-/// there is any; otherwise it keeps them all (CONVENTIONS.md §10).
+/// Lazy evaluation (Options::lazy, what GraspProblem uses). Construction only enumerates
+/// the slots' spread configurations; a slot is admitted (and its member rated) the first
+/// time something needs it: member(i) for planners that take the candidates in their own
+/// order (GraspConnect, the simplifier's retargeting, nearest to a state first), and
+/// find(st) for "which member is this state", which resolves only the slots whose
+/// configuration could be st. What needs the whole set evaluates it all, once:
+/// maxSampleCount, sampleGoal, distanceGoal, nearestGoal, entries() (BIT* and the informed
+/// samplers, RRTConnect). Then sampleGoal walks the set round-robin, force-closure grasps
+/// best quality first, and maxSampleCount is the true, finite number of members. Every
+/// method is safe to call from several threads at once (PRM's goal thread, pRRT); only
+/// readmit() must not overlap with them. Without `lazy` the constructor evaluates the set
+/// and throws when it is empty (the original contract).
+///
+/// The region is the union of closed balls of radius threshold() around the members:
+/// distanceGoal is the exact distance to them (a lower bound for the cost-to-go
+/// heuristics) and isSatisfied(s) is exactly distanceGoal(s) <= threshold().
 #pragma once
 
 #include <ompl/base/SpaceInformation.h>
@@ -24,9 +36,15 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "cgrasp/goals/GraspCases.h"
+
+namespace cgrasp {
+class ContinuumStateSpace;
+}
 
 namespace cgrasp {
 
@@ -51,11 +69,17 @@ class GraspGoal : public ompl::base::GoalSampleableRegion {
     /// topped up with uniform samples, at most `oversample` draws per missing one.
     unsigned int oversample = 8;
     /// Rates each admitted configuration (empty: every rating is the default, not force
-    /// closure). Called once per stored configuration, at construction.
+    /// closure). Called at most once per member, when the member is first needed.
     std::function<GraspRating(const GraspConfiguration&)> rate;
     /// With `rate`: when some admitted configuration is force closure, keep only those,
     /// highest quality first; otherwise keep all. False keeps all in the order found.
     bool prefer_force_closure = true;
+    /// A family's spread is chosen among `spread_per_slot` x share + 4 deterministic
+    /// samples (GraspFamily::enumerate; its own default is 12 x k + 16).
+    int spread_per_slot = 3;
+    /// Evaluate slots on demand (see the file comment); false evaluates them all at
+    /// construction, which throws when none is admitted.
+    bool lazy = false;
   };
 
   /// One stored goal: the grasping configuration and which grasp set it came from.
@@ -66,8 +90,8 @@ class GraspGoal : public ompl::base::GoalSampleableRegion {
   };
 
   /// The space information's state space must be a ContinuumStateSpace of the arm the
-  /// sets were solved for. Throws InputError when no set has a feasible case or `admit`
-  /// accepts none of the configurations offered.
+  /// sets were solved for. Throws InputError when no set has a feasible case, or (not
+  /// lazy) when `admit` accepts none of the configurations offered.
   GraspGoal(const ompl::base::SpaceInformationPtr& si, const std::vector<GraspSet>& sets,
             const Options& options);
   GraspGoal(const ompl::base::SpaceInformationPtr& si, const std::vector<GraspSet>& sets)
@@ -82,22 +106,76 @@ class GraspGoal : public ompl::base::GoalSampleableRegion {
   bool isSatisfied(const ompl::base::State* st) const override;
   bool isSatisfied(const ompl::base::State* st, double* distance) const override;
 
-  /// Index of the stored goal nearest `st` (and its distance).
+  /// Index into entries() of the member nearest `st` (and its distance). Evaluates all.
   std::size_t nearestGoal(const ompl::base::State* st, double* distance = nullptr) const;
-  /// The grasp case of the nearest stored goal when `st` satisfies the goal, else 0.
+  /// The grasp case of the member `st` satisfies, else 0.
   int caseOf(const ompl::base::State* st) const;
-  const std::vector<Entry>& entries() const { return entries_; }
+  /// Every member, force-closure ones best first when preferred. Evaluates all.
+  const std::vector<Entry>& entries() const;
   /// How many configurations were admitted before the force-closure preference, and how
-  /// many of them are force closure.
-  std::size_t admittedCount() const { return admitted_; }
-  std::size_t forceClosureCount() const { return force_closure_; }
-  const ompl::base::State* goalState(std::size_t i) const { return states_[i]; }
+  /// many of them are force closure. Evaluate all.
+  std::size_t admittedCount() const;
+  std::size_t forceClosureCount() const;
+  /// The state of entries()[i].
+  const ompl::base::State* goalState(std::size_t i) const;
+
+  // --- Lazy access (what a planner that orders the candidates itself uses) ---
+  /// Number of slots (an upper bound on the number of members).
+  std::size_t slotCount() const { return slots_.size(); }
+  /// Slot i's spread configuration as a state: where its member is, or near it (a
+  /// replacement draw of the same family), or nothing; for ordering, not a goal state.
+  const ompl::base::State* slotState(std::size_t i) const;
+  /// Slot i's member when it belongs to the goal (admitted and, when force closure is
+  /// preferred, force closure or the fallback applies), else null; evaluates what it must.
+  const Entry* member(std::size_t i) const;
+  /// member(i) without settling the force-closure preference: Member (in the goal),
+  /// None, or Undecided (a member that is not force closure while force closure is
+  /// preferred and no force-closure member is known yet; member(i) then decides, which may
+  /// evaluate every slot). Lets a planner try force-closure members first.
+  enum class Membership { None, Member, Undecided };
+  Membership membership(std::size_t i) const;
+  /// The state of slot i's member (valid once member(i) returned non-null).
+  const ompl::base::State* memberState(std::size_t i) const;
+  /// The goal member within threshold() of `st`, or null: exact, evaluating only the
+  /// slots that could hold st (and everything only when some slot's member is unknown and
+  /// none matched).
+  const Entry* find(const ompl::base::State* st) const;
+  /// True when the goal has at least one member (evaluates slots until one is found).
+  bool anyMember() const;
+  /// How many slots have been evaluated (admitted or rejected) since construction or the
+  /// last readmit().
+  std::size_t evaluatedCount() const;
+  /// True once the whole set has been evaluated.
+  bool evaluated() const { return complete_.load(std::memory_order_acquire); }
+
+  /// Replaces the admission test (the scene changed; the sets and ratings still hold)
+  /// and forgets every verdict except those `unchanged` says still hold: a configuration
+  /// far from everything that moved keeps its verdict, so re-evaluating its slot costs
+  /// nothing. Ratings are kept. Not thread-safe: call it between plans.
+  void readmit(std::function<bool(const GraspConfiguration&)> admit,
+               const std::function<bool(const GraspConfiguration&)>& unchanged);
 
  private:
-  std::vector<Entry> entries_;
-  std::vector<ompl::base::State*> states_;
-  std::size_t admitted_ = 0;
-  std::size_t force_closure_ = 0;
+  struct Slot;
+  struct Family;
+  bool resolveLocked(std::size_t i) const;  // true when slot i has a member
+  bool inGoalLocked(std::size_t i) const;   // member and preferred
+  bool anyForceClosureLocked() const;
+  void completeLocked() const;
+  void complete() const;
+  const Entry* findLocked(const ompl::base::State* st) const;
+
+  Options options_;
+  const ContinuumStateSpace* space_ = nullptr;
+  std::vector<std::unique_ptr<Family>> families_;
+  std::vector<std::unique_ptr<Slot>> slots_;
+  mutable std::mutex mutex_;
+  mutable int any_force_closure_ = -1;  // -1 unknown
+  mutable std::atomic<bool> complete_{false};
+  mutable std::vector<Entry> entries_;
+  mutable std::vector<const ompl::base::State*> states_;
+  mutable std::size_t admitted_ = 0;
+  mutable std::size_t force_closure_ = 0;
   mutable std::atomic<unsigned int> next_{0};
 };
 

@@ -14,7 +14,8 @@
 /// shortest). A grasp whose wraps are blocked is approached straight.
 ///
 /// 1. Direct: the goal's configurations (every sample a GoalSampleableRegion offers, up
-///    to a cap) are sorted by distance from the start. For each of the nearest
+///    to a cap; of a lazy GraspGoal, its slots, each evaluated only when reached) are
+///    sorted by distance from the start. For each of the nearest
 ///    `direct_attempts`, three routes are certified in turn, the first free one being the
 ///    answer: start -> approach pre-grasp -> g; start -> g; and start -> tuck -> tucked
 ///    pre-grasp -> g, where the tuck is the start with the tucked distal section (curl the
@@ -90,10 +91,21 @@ class GraspConnect : public ompl::base::Planner {
   struct Candidate {
     ompl::base::State* state = nullptr;
     double distance = 0.0;
+    /// A lazy GraspGoal's slot (-1: a sampled goal state): evaluated on first use.
+    long slot = -1;
+    /// -1 not evaluated, 0 not a goal member, 1 a goal member, 2 undecided (a member
+    /// that is not force closure while force closure is preferred).
+    int usable = -1;
     PreGrasp approach;  ///< distal section relaxed by `uncurl` and `retract`
     PreGrasp tucked;    ///< distal section shortest, its curvature scaled by `tuck`
   };
   void collectGoals(const ompl::base::State* start);
+  /// True when the candidate is a goal member (a lazy goal's slot is evaluated here, and
+  /// the candidate's state becomes the member's).
+  /// With `decide`, an undecided candidate is settled (which may evaluate every slot).
+  bool usable(Candidate& goal, bool decide = false);
+  /// Indices of the first `n` usable candidates in distance order (all when n is 0).
+  std::vector<size_t> nearestUsable(size_t n);
   void freeGoals();
   /// True when `pre` (the goal with its distal curvature scaled by `curl` and its length
   /// retracted by `retract` towards the shortest) is valid and its wrap is certified.

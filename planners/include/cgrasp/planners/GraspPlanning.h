@@ -32,10 +32,15 @@ struct PlanRequest {
   double time = 1.0;  ///< planning time limit, seconds
   bool simplify = true;
   SimplifyOptions simplification;
+  /// A previous plan's path (e.g. the last frame's, after GraspProblem::update). When not
+  /// empty, the path with its first waypoint replaced by the problem's start is
+  /// re-certified first and, when it still holds (every motion certified, the end still a
+  /// goal grasp), returned at once without planning (PlanResult::reused).
+  std::vector<Configuration> previous;
 };
 
 struct PlanTimings {
-  double planning = 0.0;  ///< planner's solve, incl. its set-up
+  double planning = 0.0;  ///< planner's solve, incl. its set-up (or the reuse check)
   double simplification = 0.0;
   double verification = 0.0;
 };
@@ -59,6 +64,8 @@ struct PlanResult {
   /// Largest change of any variable that the snap made (rounding of the state space's
   /// scaled coordinates: at most kMaxEndSnap).
   double end_snap = 0.0;
+  /// True when `path` is PlanRequest::previous re-certified from the new start.
+  bool reused = false;
   PlanTimings timings;
 };
 
