@@ -139,13 +139,13 @@ bool GraspGoal::inGoalLocked(std::size_t i) const {
 
 void GraspGoal::completeLocked() const {
   if (complete_.load(std::memory_order_relaxed)) return;
-  std::vector<std::pair<const Entry*, const ob::State*>> members;
+  std::vector<std::pair<const Entry*, std::size_t>> members;
   admitted_ = force_closure_ = 0;
   for (size_t i = 0; i < slots_.size(); ++i) {
     if (!resolveLocked(i)) continue;
     ++admitted_;
     if (slots_[i]->entry.rating.force_closure) ++force_closure_;
-    members.emplace_back(&slots_[i]->entry, slots_[i]->member_state);
+    members.emplace_back(&slots_[i]->entry, i);
   }
   any_force_closure_ = force_closure_ > 0 ? 1 : 0;
   // The preference comes after `admit`: a force-closure grasp that collides is no use,
@@ -160,9 +160,11 @@ void GraspGoal::completeLocked() const {
   }
   entries_.clear();
   states_.clear();
-  for (const auto& [entry, state] : members) {
+  member_slots_.clear();
+  for (const auto& [entry, slot] : members) {
     entries_.push_back(*entry);
-    states_.push_back(state);
+    states_.push_back(slots_[slot]->member_state);
+    member_slots_.push_back(slot);
   }
   complete_.store(true, std::memory_order_release);
 }
@@ -263,7 +265,7 @@ const GraspGoal::Entry* GraspGoal::findLocked(const ob::State* st) const {
     completeLocked();
   }
   for (size_t k = 0; k < states_.size(); ++k) {
-    if (si_->distance(st, states_[k]) <= threshold_) return &entries_[k];
+    if (si_->distance(st, states_[k]) <= threshold_) return &slots_[member_slots_[k]]->entry;
   }
   return nullptr;
 }
@@ -271,7 +273,7 @@ const GraspGoal::Entry* GraspGoal::findLocked(const ob::State* st) const {
 const GraspGoal::Entry* GraspGoal::find(const ob::State* st) const {
   if (complete_.load(std::memory_order_acquire)) {
     for (size_t k = 0; k < states_.size(); ++k) {
-      if (si_->distance(st, states_[k]) <= threshold_) return &entries_[k];
+      if (si_->distance(st, states_[k]) <= threshold_) return &slots_[member_slots_[k]]->entry;
     }
     return nullptr;
   }
@@ -329,6 +331,7 @@ void GraspGoal::readmit(std::function<bool(const GraspConfiguration&)> admit,
   any_force_closure_ = -1;
   entries_.clear();
   states_.clear();
+  member_slots_.clear();
   admitted_ = force_closure_ = 0;
   next_.store(0, std::memory_order_relaxed);
   complete_.store(false, std::memory_order_release);

@@ -254,3 +254,101 @@ TEST_CASE("GraspGoal: prefers force-closure grasps, best first, and falls back")
   CHECK(fallback.entries().size() == n);
   CHECK(fallback.forceClosureCount() == 0);
 }
+
+TEST_CASE("a lazy GraspGoal is the eager one, evaluated on demand from several threads") {
+  const Arm arm = loadArm("octarm");
+  auto space = std::make_shared<ContinuumStateSpace>(arm);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([](const ob::State*) { return true; });
+  si->setup();
+  const GraspSet set = freeSpaceProblem(arm);
+  GraspGoal::Options options;
+  options.count = 48;
+  // Reject about half, so that slots fall back on replacement draws, and rate by length.
+  options.admit = [](const GraspConfiguration& g) { return g.q.length[0] < 0.37; };
+  options.rate = [](const GraspConfiguration& g) {
+    const bool fc = g.q.length[2] > 0.5;
+    return GraspRating{fc, fc ? g.q.length[2] : 0.0};
+  };
+  const GraspGoal eager(si, {set}, options);
+  GraspGoal::Options lazy_options = options;
+  lazy_options.lazy = true;
+  const GraspGoal lazy(si, {set}, lazy_options);
+  CHECK(lazy.evaluatedCount() == 0);  // nothing admitted or rated at construction
+  CHECK_FALSE(lazy.evaluated());
+
+  // Four threads take the slots in different orders, look members up and sample.
+  std::atomic<int> bad{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t]() {
+      ob::State* st = si->allocState();
+      const size_t n = lazy.slotCount();
+      for (size_t k = 0; k < n; ++k) {
+        const size_t i = (k * (2 * t + 1) + static_cast<size_t>(t)) % n;
+        if (const GraspGoal::Entry* e = lazy.member(i)) {
+          if (!options.admit(e->grasp) || !e->rating.force_closure) ++bad;
+          if (lazy.find(lazy.memberState(i)) != e) ++bad;
+        }
+      }
+      for (int k = 0; k < 200; ++k) {
+        lazy.sampleGoal(st);
+        const GraspGoal::Entry* e = lazy.find(st);
+        if (e == nullptr || !options.admit(e->grasp)) ++bad;
+      }
+      si->freeState(st);
+    });
+  }
+  for (auto& th : threads) th.join();
+  CHECK(bad == 0);
+  // The same set, in the same order, with the same honest, finite count.
+  REQUIRE(lazy.evaluated());
+  REQUIRE(lazy.entries().size() == eager.entries().size());
+  CHECK(lazy.maxSampleCount() == eager.maxSampleCount());
+  CHECK(lazy.maxSampleCount() <= lazy.slotCount());
+  CHECK(lazy.admittedCount() == eager.admittedCount());
+  CHECK(lazy.forceClosureCount() == eager.forceClosureCount());
+  REQUIRE(eager.forceClosureCount() > 0);
+  REQUIRE(eager.forceClosureCount() < eager.admittedCount());
+  for (size_t i = 0; i < eager.entries().size(); ++i) {
+    CHECK(space->distance(lazy.goalState(i), eager.goalState(i)) == 0.0);
+    CHECK(lazy.entries()[i].rating.quality == eager.entries()[i].rating.quality);
+    CHECK(options.admit(lazy.entries()[i].grasp));
+    const GraspSet& s = set;
+    test::requireGrasp(arm, s.circles, s.wrap, lazy.entries()[i].grasp);
+  }
+
+  // Every grasp rejected: a lazy goal is built, and says it has no member.
+  GraspGoal::Options none = lazy_options;
+  none.admit = [](const GraspConfiguration&) { return false; };
+  const GraspGoal empty(si, {set}, none);
+  CHECK_FALSE(empty.anyMember());
+  CHECK(empty.maxSampleCount() == 0);
+  CHECK(empty.member(0) == nullptr);
+}
+
+TEST_CASE("readmit keeps only the verdicts it is told still hold") {
+  const Arm arm = loadArm("octarm");
+  auto space = std::make_shared<ContinuumStateSpace>(arm);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([](const ob::State*) { return true; });
+  si->setup();
+  const GraspSet set = freeSpaceProblem(arm);
+  GraspGoal::Options options;
+  options.count = 32;
+  options.lazy = true;
+  options.admit = [](const GraspConfiguration& g) { return g.q.length[0] < 0.37; };
+  GraspGoal goal(si, {set}, options);
+  const size_t before = goal.entries().size();
+  // A new admission test; every verdict forgotten: the set is the new test's.
+  auto admit = [](const GraspConfiguration& g) { return g.q.length[0] >= 0.37; };
+  goal.readmit(admit, {});
+  GraspGoal::Options fresh_options = options;
+  fresh_options.admit = admit;
+  const GraspGoal fresh(si, {set}, fresh_options);
+  REQUIRE(goal.entries().size() == fresh.entries().size());
+  for (size_t i = 0; i < fresh.entries().size(); ++i) {
+    CHECK(space->distance(goal.goalState(i), fresh.goalState(i)) == 0.0);
+  }
+  CHECK(before > 0);
+}

@@ -174,6 +174,7 @@ class GraspGoal : public ompl::base::GoalSampleableRegion {
   mutable std::atomic<bool> complete_{false};
   mutable std::vector<Entry> entries_;
   mutable std::vector<const ompl::base::State*> states_;
+  mutable std::vector<std::size_t> member_slots_;  ///< the slot of each of entries_
   mutable std::size_t admitted_ = 0;
   mutable std::size_t force_closure_ = 0;
   mutable std::atomic<unsigned int> next_{0};
