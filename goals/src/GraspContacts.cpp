@@ -173,6 +173,13 @@ std::vector<GraspContact> graspContacts(const Arm& arm, const Configuration& q,
         if (depth >= -options.contact_tolerance) {
           arc.push_back({near.point, near.normal, i, depth});
           touching = true;
+        } else {
+          // The distance to the outline changes by at most the backbone step h per
+          // sample: the next samples within this sample's margin cannot touch either.
+          const double margin = -options.contact_tolerance - depth;
+          const double free_steps = std::floor(margin / h * (1.0 - 1e-9));
+          if (free_steps >= 1.0)
+            skip_until = std::max(skip_until, k + static_cast<int>(std::min(free_steps, 1e9)));
         }
       }
       if (!touching || k == steps) {

@@ -177,9 +177,13 @@ GraspGoal::Options GraspProblem::goalOptions() const {
   // the grasps a planner asks for are rated.
   ForceClosureOptions rating = options_.force_closure;
   rating.epsilon_only_if_needed = true;  // the goal needs the verdict and the quality only
-  goal_options.rate = [arm = scene_.arm, target = scene_.targetObject(), squeeze = scene_.squeeze,
+  // evaluateGrasp's verdict and quality (squeeze only sets its within_squeeze), with the
+  // target's frame found once.
+  goal_options.rate = [arm = scene_.arm, target = scene_.targetObject(),
+                       frame = objectFrame(scene_.targetObject()),
                        fc = rating](const GraspConfiguration& g) {
-    const GraspQuality quality = evaluateGrasp(arm, g.q, target, squeeze, fc);
+    const GraspQuality quality = evaluateContacts(
+        graspContacts(arm, g.q, target, frame, fc.contacts), target.friction, frame, fc);
     return GraspRating{quality.force_closure, quality.quality};
   };
   return goal_options;
