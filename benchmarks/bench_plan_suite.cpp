@@ -49,6 +49,7 @@ double median(std::vector<double> v) {
 
 struct Run {
   bool exact = false;
+  std::string status, reason;
   double total = 0.0;  // planning_time of §6
   GraspTimings setup;
   PlanTimings plan;
@@ -64,6 +65,8 @@ Run planOnce(const Scene& scene, const std::string& planner, unsigned int seed) 
   const PlanResult result = planGrasp(problem, request);
   run.total = seconds(t0);
   run.exact = result.status == PlanStatus::Exact;
+  run.status = toString(result.status);
+  run.reason = result.reason;
   run.setup = problem.timings();
   run.plan = result.timings;
   return run;
@@ -134,6 +137,10 @@ int main(int argc, char** argv) {
     setup.push_back(gc.setup.object_circles + gc.setup.grasping_configurations +
                     gc.setup.problem_setup);
     exact += gc.exact ? 1 : 0;
+    if (!gc.exact) {
+      std::printf("  scene %zu (%s): %s: %s\n", k, scene.source.c_str(), gc.status.c_str(),
+                  gc.reason.c_str());
+    }
     rrt_exact += rrt.exact ? 1 : 0;
     rrt_total.push_back(rrt.total);
     if (gc.exact) {

@@ -93,7 +93,11 @@ bool GraspGoal::resolveLocked(std::size_t i) const {
   if (slot.status >= 0) return slot.status == 1;
   const GraspFamily& family = *families_[slot.family]->family;
   // The spread configuration, then (only with a filter) up to `oversample` draws.
-  const size_t tries = options_.admit ? 1 + options_.oversample : 1;
+  const size_t tries =
+      options_.admit
+          ? 1 + (stage_ == 0 ? options_.oversample
+                             : std::max(options_.oversample, options_.fallback_oversample))
+          : 1;
   for (size_t d = 0; d < tries; ++d) {
     if (d == slot.draws.size()) {
       Slot::Draw draw;
@@ -137,8 +141,21 @@ bool GraspGoal::inGoalLocked(std::size_t i) const {
   return slots_[i]->entry.rating.force_closure || !anyForceClosureLocked();
 }
 
+bool GraspGoal::enterFallbackLocked() const {
+  if (stage_ != 0 || !options_.admit || options_.fallback_oversample <= options_.oversample)
+    return false;
+  for (size_t i = 0; i < slots_.size(); ++i) {
+    if (resolveLocked(i)) return false;  // some member: the goal is as defined
+  }
+  stage_ = 1;
+  for (auto& slot : slots_) slot->status = -1;
+  any_force_closure_ = -1;
+  return true;
+}
+
 void GraspGoal::completeLocked() const {
   if (complete_.load(std::memory_order_relaxed)) return;
+  enterFallbackLocked();
   std::vector<std::pair<const Entry*, std::size_t>> members;
   admitted_ = force_closure_ = 0;
   for (size_t i = 0; i < slots_.size(); ++i) {
@@ -232,6 +249,7 @@ const ob::State* GraspGoal::memberState(std::size_t i) const {
 bool GraspGoal::anyMember() const {
   std::lock_guard<std::mutex> lock(mutex_);
   if (complete_.load(std::memory_order_relaxed)) return !states_.empty();
+  enterFallbackLocked();
   for (size_t i = 0; i < slots_.size(); ++i) {
     if (resolveLocked(i)) return true;  // a member exists, so the goal is not empty
   }
@@ -261,8 +279,10 @@ const GraspGoal::Entry* GraspGoal::findLocked(const ob::State* st) const {
       if (slot.status == 1 && si_->distance(st, slot.member_state) <= threshold_ && inGoalLocked(i))
         return &slot.entry;
     }
-    if (!unknown) return nullptr;
-    completeLocked();
+    if (!unknown && std::any_of(slots_.begin(), slots_.end(),
+                                [](const auto& slot) { return slot->status == 1; }))
+      return nullptr;
+    completeLocked();  // everything, including the fallback draws of an empty first stage
   }
   for (size_t k = 0; k < states_.size(); ++k) {
     if (si_->distance(st, states_[k]) <= threshold_) return &slots_[member_slots_[k]]->entry;
@@ -329,6 +349,7 @@ void GraspGoal::readmit(std::function<bool(const GraspConfiguration&)> admit,
     slot->status = -1;
   }
   any_force_closure_ = -1;
+  stage_ = 0;
   entries_.clear();
   states_.clear();
   member_slots_.clear();

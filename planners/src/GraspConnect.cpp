@@ -261,12 +261,20 @@ ob::PlannerStatus GraspConnect::solve(const ob::PlannerTerminationCondition& ptc
   ob::State* tuck = si_->allocState();
   bool reached = false;
   size_t tried = 0;
-  for (int pass = 0; pass < 2 && !reached; ++pass) {  // undecided members last
-    for (size_t i = 0; i < goals_.size() && tried < direct_attempts_ && !ptc && !reached; ++i) {
-      if (pass == 1 && goals_[i].usable != 2) continue;
-      if (!usable(goals_[i], pass == 1)) continue;
-      ++tried;
-      reached = reachDirectly(start, goals_[i], tuck);
+  for (int round = 0; round < 2 && tried == 0 && !reached; ++round) {
+    if (round == 1) {
+      // No slot had a member: a lazy goal draws on before it is declared empty.
+      const auto* lazy = dynamic_cast<const GraspGoal*>(pdef_->getGoal().get());
+      if (lazy == nullptr || !lazy->anyMember()) break;
+      collectGoals(start);
+    }
+    for (int pass = 0; pass < 2 && !reached; ++pass) {  // undecided members last
+      for (size_t i = 0; i < goals_.size() && tried < direct_attempts_ && !ptc && !reached; ++i) {
+        if (pass == 1 && goals_[i].usable != 2) continue;
+        if (!usable(goals_[i], pass == 1)) continue;
+        ++tried;
+        reached = reachDirectly(start, goals_[i], tuck);
+      }
     }
   }
   si_->freeState(tuck);

@@ -68,6 +68,10 @@ class GraspGoal : public ompl::base::GoalSampleableRegion {
     /// With `admit`: a family whose spread-out configurations are partly rejected is
     /// topped up with uniform samples, at most `oversample` draws per missing one.
     unsigned int oversample = 8;
+    /// With `admit`: when no slot has a member after `oversample` draws, every slot draws
+    /// on to this many before the goal is declared empty (a dense scene may leave only a
+    /// few free grasps; costs nothing where some grasp is free).
+    unsigned int fallback_oversample = 128;
     /// Rates each admitted configuration (empty: every rating is the default, not force
     /// closure). Called at most once per member, when the member is first needed.
     std::function<GraspRating(const GraspConfiguration&)> rate;
@@ -171,6 +175,8 @@ class GraspGoal : public ompl::base::GoalSampleableRegion {
   std::vector<std::unique_ptr<Slot>> slots_;
   mutable std::mutex mutex_;
   mutable int any_force_closure_ = -1;  // -1 unknown
+  mutable int stage_ = 0;               // 1: no member in the first draws, drawing on
+  bool enterFallbackLocked() const;     // true when it moved to stage 1
   mutable std::atomic<bool> complete_{false};
   mutable std::vector<Entry> entries_;
   mutable std::vector<const ompl::base::State*> states_;
