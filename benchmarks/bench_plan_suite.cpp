@@ -55,11 +55,14 @@ struct Run {
   PlanTimings plan;
 };
 
-Run planOnce(const Scene& scene, const std::string& planner, unsigned int seed) {
+Run planOnce(const Scene& scene, const std::string& planner, unsigned int seed,
+             bool evaluate_goal = false) {
   ompl::RNG::setSeed(seed);
   Run run;
   const auto t0 = std::chrono::steady_clock::now();
   GraspProblem problem(scene);
+  // The planner alone: the whole goal admitted and rated before planning.
+  if (evaluate_goal && problem.goal()) problem.goal()->entries();
   PlanRequest request;
   request.planner = planner;
   const PlanResult result = planGrasp(problem, request);
@@ -125,7 +128,7 @@ int main(int argc, char** argv) {
     }
   }
   std::vector<double> total, setup, planning, simplification, verification, rrt_planning, rrt_total,
-      replan, replan_same;
+      replan, alone_gc, alone_rrt;
   size_t exact = 0, rrt_exact = 0, replans = 0, replan_exact = 0, replan_infeasible = 0,
          replan_reused = 0;
   for (size_t k = 0; k < scenes.size(); ++k) {
@@ -149,6 +152,10 @@ int main(int argc, char** argv) {
       verification.push_back(gc.plan.verification);
     }
     if (rrt.exact) rrt_planning.push_back(rrt.plan.planning);
+    const Run gc_alone = planOnce(scene, "GraspConnect", s, true);
+    const Run rrt_alone = planOnce(scene, "RRTConnect", s, true);
+    if (gc_alone.exact) alone_gc.push_back(gc_alone.plan.planning);
+    if (rrt_alone.exact) alone_rrt.push_back(rrt_alone.plan.planning);
 
     // Replan: one obstacle (not the target) moves by 2 cm in a direction fixed by k.
     const int target = scene.targetIndex();
@@ -201,6 +208,10 @@ int main(int argc, char** argv) {
       "planning phase (timings.planning) median: GraspConnect %.3f ms, RRTConnect "
       "%.3f ms, ratio %.2fx\n",
       1e3 * median(planning), 1e3 * median(rrt_planning), median(rrt_planning) / median(planning));
+  std::printf(
+      "planner alone (goal evaluated before planning) median: GraspConnect %.3f ms, "
+      "RRTConnect %.3f ms, ratio %.2fx\n",
+      1e3 * median(alone_gc), 1e3 * median(alone_rrt), median(alone_rrt) / median(alone_gc));
   std::printf(
       "replan after a 2 cm move: %zu replans, %zu infeasible (start hit), %zu exact "
       "of the rest, %zu reused the previous path; median %.3f ms, p95 %.3f ms\n",
