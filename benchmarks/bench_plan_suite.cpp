@@ -140,6 +140,14 @@ int main(int argc, char** argv) {
     setup.push_back(gc.setup.object_circles + gc.setup.grasping_configurations +
                     gc.setup.problem_setup);
     exact += gc.exact ? 1 : 0;
+    if (scenes.size() <= 5) {  // a few named scenes: Table II's two planning operations
+      const double grasp = gc.setup.object_circles + gc.setup.grasping_configurations;
+      const double path =
+          gc.setup.problem_setup + gc.plan.planning + gc.plan.simplification + gc.plan.verification;
+      std::printf(
+          "  %s: grasp generation %.3f ms, path generation %.3f ms (planning_time %.3f ms)\n",
+          scene.source.c_str(), 1e3 * grasp, 1e3 * path, 1e3 * gc.total);
+    }
     if (!gc.exact) {
       std::printf("  scene %zu (%s): %s: %s\n", k, scene.source.c_str(), gc.status.c_str(),
                   gc.reason.c_str());
