@@ -80,7 +80,7 @@ class GraspGoal : public ompl::base::GoalSampleableRegion {
     bool prefer_force_closure = true;
     /// A family's spread is chosen among `spread_per_slot` x share + 4 deterministic
     /// samples (GraspFamily::enumerate; its own default is 12 x k + 16).
-    int spread_per_slot = 3;
+    int spread_per_slot = 2;
     /// Evaluate slots on demand (see the file comment); false evaluates them all at
     /// construction, which throws when none is admitted.
     bool lazy = false;
