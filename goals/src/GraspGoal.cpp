@@ -77,7 +77,15 @@ GraspGoal::GraspGoal(const ob::SpaceInformationPtr& si, const std::vector<GraspS
   }
   if (!options.lazy) {
     complete();
-    if (entries_.empty()) throw InputError("GraspGoal: no grasping configuration is admitted");
+    if (entries_.empty()) {
+      // The destructor does not run for a constructor that throws: free the slots here.
+      for (auto& slot : slots_) {
+        si->freeState(slot->spread_state);
+        si->freeState(slot->member_state);
+      }
+      slots_.clear();
+      throw InputError("GraspGoal: no grasping configuration is admitted");
+    }
   }
 }
 
