@@ -5,12 +5,13 @@
 ///
 /// Steps: (1) greedy vertex reduction, connecting each waypoint to the farthest later
 /// one it reaches; (2) retargeting, replacing the tail by a straight motion to another
-/// goal configuration when that is shorter (the goal is a set, the planner only found one
-/// of its members; a lazy GraspGoal's slots are evaluated only when they would shorten it); (3) pulling each interior waypoint part of the way (1/2, else 1/4)
+/// goal configuration when that is shorter (the goal is a set, the planner only found
+/// one of its members; a lazy GraspGoal's slots are evaluated only when they would
+/// shorten it); (3) pulling each interior waypoint part of the way (1/2, else 1/4)
 /// towards the midpoint of its neighbours while its motions stay valid, which never
 /// lengthens the path and shrinks detours through far waypoints (a pre-grasp, a via);
-/// (4) OMPL's random shortcutting (PathSimplifier::shortcutPath) with a bounded number of
-/// attempts; then (1) again.
+/// (4) OMPL's random shortcutting (PathSimplifier::shortcutPath) with a bounded number
+/// of attempts; then (1) again.
 #pragma once
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
