@@ -11,6 +11,7 @@
 #include "cgrasp/planners/GraspPlanning.h"
 #include "cgrasp/planners/SceneGenerator.h"
 #include "cgrasp/validity/ExactPlanarChecker.h"
+#include "support/Scenes.h"
 
 using namespace cgrasp;
 
@@ -287,17 +288,7 @@ TEST_CASE("infeasible scenes are reported with a reason, not planned") {
   CHECK(r.status == PlanStatus::Infeasible);
 
   // Every grasp blocked: a wall of boxes around the target.
-  Scene walled = loadScene(kScenes + "op1_grasp_lift.yaml");
-  // Posts on the grasp circle (enclosing circle grown by the tip's tube radius) cut every
-  // section-3 wrap, yet leave the target itself untouched.
-  const ObjectCircle c =
-      graspCircles(walled.targetObject(), walled.arm.section(2).radius).enclosing;
-  for (int k = 0; k < 16; ++k) {
-    const double a = 2.0 * M_PI * k / 16;
-    walled.objects.push_back(SceneObject::makeCircle(
-        "post" + std::to_string(k),
-        c.center + (c.radius + 0.02) * Eigen::Vector2d(std::cos(a), std::sin(a)), 0.03));
-  }
+  const Scene walled = test::walledScene(loadScene(kScenes + "op1_grasp_lift.yaml"));
   GraspProblem blocked(walled);
   CHECK_FALSE(blocked.feasible());
   CHECK_THAT(blocked.reason(), Catch::Matchers::Contains("collides"));

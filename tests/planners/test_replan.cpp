@@ -10,6 +10,7 @@
 #include "cgrasp/kinematics/PlanarKinematics.h"
 #include "cgrasp/planners/GraspPlanning.h"
 #include "cgrasp/planners/SceneGenerator.h"
+#include "support/Scenes.h"
 
 using namespace cgrasp;
 
@@ -146,15 +147,8 @@ TEST_CASE("update() rebuilds for a moved target, and setStart / moveObject are u
 }
 
 TEST_CASE("every grasp blocked: the lazy goal gives the reason, and planGrasp says infeasible") {
-  Scene walled = loadScene(std::string(CGRASP_SOURCE_DIR) + "/data/scenes/op1_grasp_lift.yaml");
-  const ObjectCircle c =
-      graspCircles(walled.targetObject(), walled.arm.section(2).radius).enclosing;
-  for (int k = 0; k < 16; ++k) {
-    const double a = 2.0 * M_PI * k / 16;
-    walled.objects.push_back(SceneObject::makeCircle(
-        "post" + std::to_string(k),
-        c.center + (c.radius + 0.02) * Eigen::Vector2d(std::cos(a), std::sin(a)), 0.03));
-  }
+  const Scene walled = test::walledScene(
+      loadScene(std::string(CGRASP_SOURCE_DIR) + "/data/scenes/op1_grasp_lift.yaml"));
   for (const char* planner : {"GraspConnect", "RRTConnect"}) {
     GraspProblem blocked(walled);
     PlanRequest request;

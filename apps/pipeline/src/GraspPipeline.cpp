@@ -10,9 +10,6 @@
 #include "cgrasp/hw/TrajectoryCheck.h"
 #include "cgrasp/perception/ArmMask.h"
 #include "cgrasp/perception/ConvexHull.h"
-#include "cgrasp/validity/CertifiedMotionValidator.h"
-#include "cgrasp/validity/ExactPlanarChecker.h"
-#include "cgrasp/validity/StateValidity.h"
 
 namespace cgrasp {
 
@@ -99,22 +96,19 @@ Scene planningScene(const RunRequest& request, const std::vector<SceneObject>& o
   return scene;
 }
 
-/// Whether every motion of `path` is certified in `scene` (the exact checker and the
-/// certified motion validator that planning uses; no goal needed).
+/// Whether every motion of `path` is certified in `scene`: the checker and certified
+/// motion validator of the scene's GraspProblem, the ones planning uses (its goal is lazy,
+/// so nothing of it is evaluated here).
 bool pathClear(const Scene& scene, const std::vector<Configuration>& path) {
-  auto space = std::make_shared<ContinuumStateSpace>(scene.arm);
-  auto si = std::make_shared<ompl::base::SpaceInformation>(space);
-  auto checker = std::make_shared<ExactPlanarChecker>(scene);
-  si->setStateValidityChecker(std::make_shared<ContinuumValidityChecker>(si, checker));
-  CertifiedMotionOptions motion;
-  if (checker->targetForgiveness() > 0.0)
-    motion.target_forgiveness = std::min(motion.target_forgiveness, checker->targetForgiveness());
-  auto validator = std::make_shared<CertifiedMotionValidator>(si, checker, motion);
-  si->setMotionValidator(validator);
-  si->setup();
-  if (!checker->isValid(path.front())) return false;
+  const GraspProblem problem(scene);
+  const ompl::base::SpaceInformationPtr& si = problem.simpleSetup()->getSpaceInformation();
+  ompl::base::ScopedState<> a(si), b(si);
+  problem.space()->setConfiguration(a.get(), path.front());
+  if (!si->isValid(a.get())) return false;
   for (size_t i = 1; i < path.size(); ++i) {
-    if (!validator->certify(path[i - 1], path[i]).valid) return false;
+    problem.space()->setConfiguration(a.get(), path[i - 1]);
+    problem.space()->setConfiguration(b.get(), path[i]);
+    if (!si->checkMotion(a.get(), b.get())) return false;
   }
   return true;
 }
