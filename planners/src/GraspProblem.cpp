@@ -5,6 +5,7 @@
 
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/common/Stopwatch.h"
+#include "cgrasp/goals/EnclosureBound.h"
 #include "cgrasp/goals/ObjectCircle.h"
 #include "cgrasp/validity/ExactPlanarChecker.h"
 #include "cgrasp/validity/FclChecker.h"
@@ -179,9 +180,16 @@ GraspGoal::Options GraspProblem::goalOptions() const {
   rating.epsilon_only_if_needed = true;  // the goal needs the verdict and the quality only
   // evaluateGrasp's verdict and quality (squeeze only sets its within_squeeze), with the
   // target's frame found once.
+  // A grasp the enclosure bound rules out gets the rating the analysis would give it
+  // (not force closure, quality 0) for a fraction of the cost: proving that no grasp is
+  // force closure rates every free one.
+  EnclosureBoundOptions bound;
+  bound.enclosure_margin = rating.enclosure_margin;
   goal_options.rate = [arm = scene_.arm, target = scene_.targetObject(),
-                       frame = objectFrame(scene_.targetObject()),
-                       fc = rating](const GraspConfiguration& g) {
+                       frame = objectFrame(scene_.targetObject()), fc = rating,
+                       bound](const GraspConfiguration& g) {
+    if (!(target.friction > 0.0) || enclosureRuledOut(arm, g.q, target, frame, fc.contacts, bound))
+      return GraspRating{};
     const GraspQuality quality = evaluateContacts(
         graspContacts(arm, g.q, target, frame, fc.contacts), target.friction, frame, fc);
     return GraspRating{quality.force_closure, quality.quality};

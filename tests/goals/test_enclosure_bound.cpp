@@ -1,0 +1,208 @@
+// The enclosure bound (goals/EnclosureBound.h) against the full contact analysis: it may
+// rule out only grasps whose contacts do not enclose the target, at the default and at a
+// far denser backbone sampling, and it must rule out most of those that do not.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "GraspCheck.h"
+#include "cgrasp/goals/EnclosureBound.h"
+#include "cgrasp/goals/ForceClosure.h"
+#include "cgrasp/goals/GraspCases.h"
+#include "cgrasp/kinematics/ArmFile.h"
+#include "cgrasp/kinematics/PlanarKinematics.h"
+
+using namespace cgrasp;
+using V = Eigen::Vector2d;
+using cgrasp::test::kPi;
+
+namespace {
+
+Configuration straightArm(double kappa3, double s3) {
+  Configuration q(3);
+  q.kappa << 0.0, 0.0, kappa3;
+  q.length << 0.3, 0.3, s3;
+  return q;
+}
+
+// Where the third section of straightArm wraps: its circle's centre.
+V wrapCentre(double kappa3) {
+  return V(0.0, 0.6) + normalAt(0.0) / kappa3;
+}
+
+// A star-shaped polygon round `c`: `n` vertices at radii drawn from [lo, hi] of `r`
+// (non-convex when lo < 1), counter-clockwise.
+std::vector<V> starPolygon(std::mt19937_64& rng, const V& c, double r, int n, double lo,
+                           double hi) {
+  std::uniform_real_distribution<double> radius(lo * r, hi * r), jitter(-0.3, 0.3);
+  std::vector<V> v;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * kPi * (i + 0.5 + jitter(rng)) / n;
+    v.push_back(c + radius(rng) * V(std::cos(a), std::sin(a)));
+  }
+  return v;
+}
+
+struct Tally {
+  int cases = 0, enclosing = 0, open = 0, ruled_out = 0;
+};
+
+// The bound against the analysis at two samplings, for one configuration and target.
+void check(const Arm& arm, const Configuration& q, const SceneObject& target, Tally* tally) {
+  const ObjectFrame frame = objectFrame(target);
+  ContactOptions dense;
+  dense.sample_spacing = 2.5e-4;
+  const bool ruled = enclosureRuledOut(arm, q, target, frame, ContactOptions{});
+  const GraspQuality coarse = evaluateContacts(graspContacts(arm, q, target, frame), 0.8, frame);
+  const GraspQuality fine =
+      evaluateContacts(graspContacts(arm, q, target, frame, dense), 0.8, frame);
+  ++tally->cases;
+  tally->enclosing += coarse.enclosure ? 1 : 0;
+  tally->open += coarse.enclosure ? 0 : 1;
+  tally->ruled_out += ruled ? 1 : 0;
+  if (ruled) {
+    INFO("target " << target.id << " kappa " << q.kappa.transpose() << " length "
+                   << q.length.transpose());
+    CHECK_FALSE(coarse.enclosure);
+    CHECK_FALSE(coarse.force_closure);
+    CHECK_FALSE(fine.enclosure);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("enclosure bound: a section wrapped round a disc, short of and beyond half") {
+  const Arm arm = loadArm("octarm");
+  const double r3 = arm.section(2).radius;
+  const double kappa3 = 1.0 / 0.08;
+  const SceneObject disc = SceneObject::makeCircle("disc", wrapCentre(kappa3), 0.08 - r3);
+  const ObjectFrame frame = objectFrame(disc);
+  // 120 degrees of wrap: the normals span 120 degrees, far from enclosing.
+  CHECK(enclosureRuledOut(arm, straightArm(kappa3, 0.08 * 2.0 * kPi / 3.0), disc, frame, {}));
+  // 240 degrees: the contacts enclose, and the bound must not say otherwise.
+  const Configuration around = straightArm(kappa3, 0.08 * 4.0 * kPi / 3.0);
+  REQUIRE(evaluateGrasp(arm, around, disc, 0.0).enclosure);
+  CHECK_FALSE(enclosureRuledOut(arm, around, disc, frame, {}));
+}
+
+TEST_CASE("enclosure bound: a box pressed on its side, round its corners and over its top") {
+  const Arm arm = loadArm("octarm");
+  const double kappa3 = 1.0 / 0.09;
+  const V c = wrapCentre(kappa3);
+  // A box beside the straight second section, which presses its left side and rolls
+  // round both left corners (the lower one part way), and the wrap over its top: the
+  // normals turn through about 146 degrees, short of enclosing. Deciding this needs the
+  // bound to follow the tube part way round a corner rather than count its whole cone.
+  const SceneObject box = SceneObject::makeBox("box", c + V(0.02, 0.0), V(0.1, 0.1), 0.0);
+  const Configuration q = straightArm(kappa3, 0.09 * kPi * 1.1);
+  const GraspQuality quality = evaluateGrasp(arm, q, box, 0.0);
+  INFO("contact arc " << quality.contact_arc);
+  REQUIRE_FALSE(quality.enclosure);
+  CHECK(enclosureRuledOut(arm, q, box, objectFrame(box), {}));
+}
+
+TEST_CASE("enclosure bound: never rules out an enclosing grasp (random wraps and targets)") {
+  const Arm arm = loadArm("octarm");
+  std::mt19937_64 rng(20261219);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Tally tally;
+  const V centre(-0.25, 0.45);
+  for (int t = 0; t < 96; ++t) {
+    const double r = 0.05 + 0.1 * u(rng);
+    SceneObject target;
+    switch (t % 4) {
+      case 0:
+        target = SceneObject::makeCircle("circle", centre, r);
+        break;
+      case 1:
+        target = SceneObject::makeBox("box", centre, V(1.4 * r, (0.6 + 0.8 * u(rng)) * r),
+                                      2.0 * kPi * u(rng));
+        break;
+      case 2:
+        target = SceneObject::makePolygon("convex", starPolygon(rng, centre, r, 7, 1.0, 1.0));
+        break;
+      default:
+        target = SceneObject::makePolygon("star", starPolygon(rng, centre, r, 9, 0.55, 1.0));
+        break;
+    }
+    const ObjectFrame frame = objectFrame(target);
+    // Grasps that wrap the target's circle grown by the tube (every case, wraps from a
+    // quarter turn to more than a whole one), and the same pressed in or held off.
+    GraspOptions options;
+    options.wrap = 0.4 + 1.4 * u(rng);
+    const GraspSet set = solveGrasps(
+        arm, ObjectCircle{frame.reference, frame.radius + arm.section(2).radius}, options);
+    for (const auto& report : set.cases) {
+      for (const auto& family : report.families) {
+        GraspConfiguration g;
+        for (int k = 0; k < 12; ++k) {
+          if (!family->sample(rng, &g)) continue;
+          check(arm, g.q, target, &tally);
+          Configuration nudged = g.q;
+          nudged.kappa[2] *= 1.0 + 0.08 * (u(rng) - 0.5);
+          nudged.kappa[1] += 0.3 * (u(rng) - 0.5);
+          check(arm, nudged, target, &tally);
+        }
+      }
+    }
+  }
+  INFO("cases " << tally.cases << ", enclosing " << tally.enclosing << ", open " << tally.open
+                << ", ruled out " << tally.ruled_out);
+  // Both kinds occur, so the soundness checks above ran on each ...
+  CHECK(tally.enclosing > 200);
+  CHECK(tally.open > 200);
+  // ... and the bound decides most of the open ones (what the goal's ratings save).
+  CHECK(tally.ruled_out > tally.open / 2);
+}
+
+TEST_CASE("enclosure bound: wraps whose tube grazes each side at its threshold") {
+  // Grasps wrapping a circle, and round its centre a polygon whose every side is tangent
+  // to a circle inside the wrap's tube, each side a few millimetres nearer or farther
+  // than where the tube starts to touch it (radius plus contact tolerance): which sides
+  // are touched, and so whether the normals enclose, turns on the threshold.
+  const Arm arm = loadArm("octarm");
+  const double r3 = arm.section(2).radius;
+  const double touch = r3 + ContactOptions{}.contact_tolerance;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Tally tally;
+  const V centre(-0.25, 0.45);
+  for (int t = 0; t < 80; ++t) {
+    const double backbone = 0.09 + 0.08 * u(rng);  // radius the wrapping section lies on
+    GraspOptions options;
+    options.wrap = 0.4 + 1.0 * u(rng);
+    const GraspSet set = solveGrasps(arm, ObjectCircle{centre, backbone}, options);
+    // Sides tangent to circles of radius backbone - touch - gap, at random angles.
+    const int sides = 5 + static_cast<int>(u(rng) * 5.0);
+    std::vector<double> angles, distances;
+    for (int k = 0; k < sides; ++k) {
+      angles.push_back(2.0 * kPi * (k + 0.4 * u(rng)) / sides);
+      distances.push_back(backbone - touch - (u(rng) - 0.6) * 1.2e-2);
+    }
+    std::vector<V> v;
+    for (int k = 0; k < sides; ++k) {
+      // Vertex between sides k and k + 1, where the lines x.n = d (about the centre) meet.
+      const size_t i = static_cast<size_t>(k), j = static_cast<size_t>((k + 1) % sides);
+      const V n0(std::cos(angles[i]), std::sin(angles[i]));
+      const V n1(std::cos(angles[j]), std::sin(angles[j]));
+      const double det = n0.x() * n1.y() - n0.y() * n1.x();
+      v.push_back(centre + V((distances[i] * n1.y() - distances[j] * n0.y()) / det,
+                             (n0.x() * distances[j] - n1.x() * distances[i]) / det));
+    }
+    const SceneObject target = SceneObject::makePolygon("grazed", v);
+    for (const auto& report : set.cases) {
+      for (const auto& family : report.families) {
+        GraspConfiguration g;
+        for (int k = 0; k < 8; ++k) {
+          if (family->sample(rng, &g)) check(arm, g.q, target, &tally);
+        }
+      }
+    }
+  }
+  INFO("cases " << tally.cases << ", enclosing " << tally.enclosing << ", open " << tally.open
+                << ", ruled out " << tally.ruled_out);
+  // Enclosing grasps at the threshold are what a misjudged bound would rule out.
+  CHECK(tally.enclosing > 300);
+  CHECK(tally.open > 20);
+  CHECK(tally.ruled_out > 0);
+}
