@@ -433,20 +433,61 @@ TEST_CASE("motion verdicts from two threads equal those from one") {
     const Configuration a = test::randomConfiguration(scene.arm, rng);
     if (exact->isValid(a)) motions.emplace_back(a, nearby(scene.arm, a, 0.2, rng));
   }
+  // Verdicts, not check counts: a motion the other thread has just judged is answered
+  // from the validator's memory of recent motions, with no checks.
   auto run = [&] {
-    std::vector<int> out;
+    std::vector<std::pair<bool, double>> out;
     for (const auto& m : motions) {
       const MotionCertificate c = setup.certified->certify(m.first, m.second);
-      out.push_back(c.valid ? c.checks : -c.checks);
+      out.emplace_back(c.valid, c.last_valid);
     }
     return out;
   };
-  const std::vector<int> single = run();
-  std::vector<int> x, y;
+  const std::vector<std::pair<bool, double>> single = run();
+  std::vector<std::pair<bool, double>> x, y;
   std::thread tx([&] { x = run(); });
   std::thread ty([&] { y = run(); });
   tx.join();
   ty.join();
   REQUIRE(x == single);
   REQUIRE(y == single);
+}
+
+TEST_CASE("a motion asked about again gets the verdict it got, from memory") {
+  std::mt19937 rng(35);
+  const Scene scene = test::randomScene(rng);
+  auto exact = std::make_shared<ExactPlanarChecker>(scene);
+  const Setup setup(exact);
+  const Setup fresh(exact);  // a second validator: the reference, asked each motion once
+  int valid = 0, invalid = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Configuration a = test::randomConfiguration(scene.arm, rng);
+    if (!exact->isValid(a)) continue;
+    const Configuration b = nearby(scene.arm, a, 0.3, rng);
+    const MotionCertificate first = setup.certified->certify(a, b);
+    const MotionCertificate again = setup.certified->certify(a, b);
+    const MotionCertificate reference = fresh.certified->certify(a, b);
+    REQUIRE(first.checks > 0);
+    CHECK(again.checks == 0);
+    CHECK(again.valid == reference.valid);
+    CHECK(again.last_valid == reference.last_valid);
+    // The state overloads answer alike from the same memory.
+    const auto sa = setup.state(a), sb = setup.state(b);
+    const bool by_states = setup.si->checkMotion(sa.get(), sb.get());
+    CHECK(by_states == reference.valid);
+    // A motion that differs in one coordinate by a picometre is judged afresh, and so is
+    // the reverse motion. (One ulp would not do: the state overload's motion above is
+    // between the configurations the state space rounds a and b to, which may be b's
+    // neighbour, and that motion was judged.)
+    Configuration c = b;
+    c.kappa[2] += 1e-12;
+    CHECK(setup.certified->certify(a, c).checks > 0);
+    Configuration from = a;
+    from.length[0] += 1e-12;
+    CHECK(setup.certified->certify(from, b).checks > 0);
+    if (exact->isValid(b)) CHECK(setup.certified->certify(b, a).checks > 0);
+    (reference.valid ? valid : invalid) += 1;
+  }
+  CHECK(valid > 20);
+  CHECK(invalid > 20);
 }

@@ -91,15 +91,55 @@ CertifiedMotionValidator::TargetClearance CertifiedMotionValidator::wrapClearanc
   return best;
 }
 
+namespace {
+bool sameConfiguration(const Configuration& x, const Configuration& y) {
+  return x.sections() == y.sections() && x.kappa == y.kappa && x.length == y.length &&
+         x.phi == y.phi;
+}
+}  // namespace
+
+const MotionCertificate* CertifiedMotionValidator::recentVerdict(const Configuration& a,
+                                                                 const Configuration& b,
+                                                                 bool need_last_valid) const {
+  // The caller holds count_mutex_.
+  for (std::size_t k = 0; k < recent_count_; ++k) {
+    const RecentMotion& m = recent_[(recent_next_ + kRecentMotions - 1 - k) % kRecentMotions];
+    if (sameConfiguration(m.b, b) && sameConfiguration(m.a, a)) {
+      if (need_last_valid && !m.verdict.valid && !m.last_valid_known) return nullptr;
+      return &m.verdict;
+    }
+  }
+  return nullptr;
+}
+
+void CertifiedMotionValidator::remember(const Configuration& a, const Configuration& b,
+                                        const MotionCertificate& verdict,
+                                        bool last_valid_known) const {
+  std::lock_guard<std::mutex> lock(count_mutex_);
+  recent_[recent_next_] = {a, b, verdict, last_valid_known};
+  recent_next_ = (recent_next_ + 1) % kRecentMotions;
+  recent_count_ = std::min(recent_count_ + 1, kRecentMotions);
+}
+
 MotionCertificate CertifiedMotionValidator::certify(const Configuration& a,
                                                     const Configuration& b) const {
+  {
+    std::lock_guard<std::mutex> lock(count_mutex_);
+    if (const MotionCertificate* known = recentVerdict(a, b, true)) {
+      MotionCertificate cert = *known;
+      cert.checks = 0;  // nothing evaluated this time
+      return cert;
+    }
+  }
+  MotionCertificate cert;
   // The end first: most invalid motions end in an invalid state (OMPL does the same).
   if (!checker_->isValid(b)) {
-    MotionCertificate cert;
     cert.checks = 1;
-    return cert;
+  } else {
+    cert = certifyChecked(a, b, wrapClearance(a, b), 1);
   }
-  return certifyChecked(a, b, wrapClearance(a, b), 1);
+  remember(a, b, cert, true);
+  return cert;
 }
 
 MotionCertificate CertifiedMotionValidator::certifyChecked(const Configuration& a,
@@ -179,6 +219,10 @@ MotionCertificate CertifiedMotionValidator::certifyChecked(const Configuration& 
 void CertifiedMotionValidator::count(bool valid) const {
   // OMPL's counters are plain integers; concurrent planners must not race on them.
   std::lock_guard<std::mutex> lock(count_mutex_);
+  countLocked(valid);
+}
+
+void CertifiedMotionValidator::countLocked(bool valid) const {
   if (valid) {
     ++valid_;
   } else {
@@ -217,18 +261,22 @@ bool CertifiedMotionValidator::rejectQuickly(const Configuration& a, const Confi
 
 bool CertifiedMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
   const Configuration a = space_->configuration(s1), b = space_->configuration(s2);
-  if (!checker_->isValid(b)) {
-    count(false);
-    return false;
+  {
+    std::lock_guard<std::mutex> lock(count_mutex_);
+    if (const MotionCertificate* known = recentVerdict(a, b, false)) {
+      countLocked(known->valid);
+      return known->valid;
+    }
   }
-  // One wrap test serves the quick rejection and the certification.
-  const TargetClearance clearance = wrapClearance(a, b);
-  if (rejectQuickly(a, b, clearance != TargetClearance::None)) {
-    count(false);
-    return false;
+  MotionCertificate cert;
+  if (checker_->isValid(b)) {
+    // One wrap test serves the quick rejection and the certification.
+    const TargetClearance clearance = wrapClearance(a, b);
+    if (!rejectQuickly(a, b, clearance != TargetClearance::None))
+      cert = certifyChecked(a, b, clearance, 0);
   }
-  const MotionCertificate cert = certifyChecked(a, b, clearance, 0);
   count(cert.valid);
+  remember(a, b, cert, cert.valid);
   return cert.valid;
 }
 
