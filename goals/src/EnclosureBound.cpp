@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "OutlineGeometry.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
 
 namespace cgrasp {
@@ -56,15 +57,7 @@ double widestGap(std::vector<DirectionArc>& arcs) {
   return std::max(gap, arcs.front().lo + kTwoPi - covered);
 }
 
-bool insidePolygon(const std::vector<Eigen::Vector2d>& v, const Eigen::Vector2d& p) {
-  bool inside = false;
-  for (size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-    if ((v[i].y() > p.y()) != (v[j].y() > p.y()) &&
-        p.x() < v[j].x() + (p.y() - v[j].y()) * (v[i].x() - v[j].x()) / (v[i].y() - v[j].y()))
-      inside = !inside;
-  }
-  return inside;
-}
+using detail::insidePolygon;
 
 /// What the samples found near the outline.
 class FeatureCollector {

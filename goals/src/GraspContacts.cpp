@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "OutlineGeometry.h"
 #include "cgrasp/goals/ObjectCircle.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
 
@@ -25,15 +26,7 @@ struct Nearest {
   double signed_distance;  // negative inside
 };
 
-bool insidePolygon(const std::vector<Eigen::Vector2d>& v, const Eigen::Vector2d& p) {
-  bool inside = false;
-  for (size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-    if ((v[i].y() > p.y()) != (v[j].y() > p.y()) &&
-        p.x() < v[j].x() + (p.y() - v[j].y()) * (v[i].x() - v[j].x()) / (v[i].y() - v[j].y()))
-      inside = !inside;
-  }
-  return inside;
-}
+using detail::insidePolygon;
 
 Nearest nearest(const Outline& o, const Eigen::Vector2d& p) {
   if (o.circle) {
