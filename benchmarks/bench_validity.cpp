@@ -130,6 +130,8 @@ MotionSet motionSet(const CollisionCheckerPtr& checker, double fraction) {
 }
 
 /// Certifies the motions of `m` round robin; range(2) = 1 runs referenceCertify instead.
+/// The sets hold hundreds of motions, far more than the validator's memory of its last
+/// 16 verdicts, so every certification here is computed.
 void certifyMotions(benchmark::State& state, const CollisionCheckerPtr& checker,
                     const MotionSet& m) {
   const CertifiedMotionValidator validator(m.si, checker);

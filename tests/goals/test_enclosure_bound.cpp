@@ -91,8 +91,8 @@ TEST_CASE("enclosure bound: a box pressed on its side, round its corners and ove
   const V c = wrapCentre(kappa3);
   // A box beside the straight second section, which presses its left side and rolls
   // round both left corners (the lower one part way), and the wrap over its top: the
-  // normals turn through about 146 degrees, short of enclosing. Deciding this needs the
-  // bound to follow the tube part way round a corner rather than count its whole cone.
+  // normals turn through about 146 degrees, short of enclosing. The bound's reach grows
+  // with half its step: at 8 mm it no longer decides this case, at its 6 mm it does.
   const SceneObject box = SceneObject::makeBox("box", c + V(0.02, 0.0), V(0.1, 0.1), 0.0);
   const Configuration q = straightArm(kappa3, 0.09 * kPi * 1.1);
   const GraspQuality quality = evaluateGrasp(arm, q, box, 0.0);

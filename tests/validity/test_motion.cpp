@@ -491,3 +491,43 @@ TEST_CASE("a motion asked about again gets the verdict it got, from memory") {
   CHECK(valid > 20);
   CHECK(invalid > 20);
 }
+
+TEST_CASE("certify and both checkMotion overloads judge alike, in any order, on any budget") {
+  // The validator's memory serves all three, so they must give one verdict for a motion:
+  // the same budget of checks in each, whichever asked first.
+  std::mt19937 rng(36);
+  const Scene scene = test::randomScene(rng);
+  auto exact = std::make_shared<ExactPlanarChecker>(scene);
+  const Setup setup(exact);
+  int valid = 0, invalid = 0;
+  for (int budget : {1, 2, 3, 5, 8, 100000}) {
+    CertifiedMotionOptions options;
+    options.max_checks = budget;
+    auto make = [&] {
+      return std::make_shared<CertifiedMotionValidator>(setup.si, exact, options);
+    };
+    const auto reference_states = make(), reference_configurations = make();
+    const auto states_first = make(), configurations_first = make();
+    for (int k = 0; k < 60; ++k) {
+      const Configuration a0 = test::randomConfiguration(scene.arm, rng);
+      if (!exact->isValid(a0)) continue;
+      const auto sa = setup.state(a0), sb = setup.state(nearby(scene.arm, a0, 0.2, rng));
+      // The configurations the state overloads see.
+      const Configuration a = setup.space->configuration(sa.get());
+      const Configuration b = setup.space->configuration(sb.get());
+      const bool by_states = reference_states->checkMotion(sa.get(), sb.get());
+      const MotionCertificate by_configurations = reference_configurations->certify(a, b);
+      INFO("budget " << budget << ", motion " << k);
+      CHECK(by_states == by_configurations.valid);
+      CHECK(states_first->checkMotion(sa.get(), sb.get()) == by_states);
+      CHECK(states_first->certify(a, b).valid == by_configurations.valid);
+      std::pair<ob::State*, double> last(nullptr, 0.0);
+      CHECK(states_first->checkMotion(sa.get(), sb.get(), last) == by_configurations.valid);
+      CHECK(configurations_first->certify(a, b).valid == by_configurations.valid);
+      CHECK(configurations_first->checkMotion(sa.get(), sb.get()) == by_states);
+      (by_states ? valid : invalid) += 1;
+    }
+  }
+  CHECK(valid > 20);
+  CHECK(invalid > 20);
+}

@@ -273,7 +273,9 @@ bool CertifiedMotionValidator::checkMotion(const ob::State* s1, const ob::State*
     // One wrap test serves the quick rejection and the certification.
     const TargetClearance clearance = wrapClearance(a, b);
     if (!rejectQuickly(a, b, clearance != TargetClearance::None))
-      cert = certifyChecked(a, b, clearance, 0);
+      // The end's check counts as in certify(): both overloads have one budget, so a
+      // remembered verdict is the one either would compute.
+      cert = certifyChecked(a, b, clearance, 1);
   }
   count(cert.valid);
   remember(a, b, cert, cert.valid);

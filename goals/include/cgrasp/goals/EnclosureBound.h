@@ -29,7 +29,8 @@ struct EnclosureBoundOptions {
 
 /// True when no contact set that graspContacts(arm, q, target, frame, contacts) can
 /// report positively spans the plane with `enclosure_margin` to spare, so configuration
-/// `q` is not force closure on `target`. False means undecided, not enclosing.
+/// `q` is not force closure on `target`. False means undecided, not enclosing. `frame`
+/// must be objectFrame(target): the bound takes its circle to hold the whole outline.
 bool enclosureRuledOut(const Arm& arm, const Configuration& q, const SceneObject& target,
                        const ObjectFrame& frame, const ContactOptions& contacts,
                        const EnclosureBoundOptions& options = {});

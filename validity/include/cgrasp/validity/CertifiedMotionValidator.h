@@ -100,7 +100,7 @@ struct CertifiedMotionOptions {
 struct MotionCertificate {
   bool valid = false;
   double last_valid = 0.0;  ///< largest checked t in [0, 1] whose state is strictly valid
-  int checks = 0;           ///< configurations evaluated (margins or validity)
+  int checks = 0;           ///< configurations evaluated (margins or validity); 0 if remembered
 };
 
 /// Certified MotionValidator over a ContinuumStateSpace. Thread-safe. It remembers its
