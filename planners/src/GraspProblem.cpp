@@ -65,10 +65,6 @@ bool sameObject(const SceneObject& a, const SceneObject& b) {
          a.mass == b.mass && a.friction == b.friction;
 }
 
-bool sameConfiguration(const Configuration& a, const Configuration& b) {
-  return a.kappa == b.kappa && a.length == b.length && a.phi == b.phi;
-}
-
 Box2 boundsBox(const SceneObject& o) {
   const auto [lo, hi] = o.bounds();
   Box2 b;
@@ -183,13 +179,15 @@ GraspGoal::Options GraspProblem::goalOptions() const {
   // A grasp the enclosure bound rules out gets the rating the analysis would give it
   // (not force closure, quality 0) for a fraction of the cost: proving that no grasp is
   // force closure rates every free one.
-  EnclosureBoundOptions bound;
-  bound.enclosure_margin = rating.enclosure_margin;
-  goal_options.rate = [arm = scene_.arm, target = scene_.targetObject(),
-                       frame = objectFrame(scene_.targetObject()), fc = rating,
+  const SceneObject target = scene_.targetObject();
+  const ObjectFrame frame = objectFrame(target);
+  EnclosureBoundOptions bound_options;
+  bound_options.enclosure_margin = rating.enclosure_margin;
+  auto bound =
+      std::make_shared<const EnclosureBound>(target, frame, rating.contacts, bound_options);
+  goal_options.rate = [arm = scene_.arm, target, frame, fc = rating,
                        bound](const GraspConfiguration& g) {
-    if (!(target.friction > 0.0) || enclosureRuledOut(arm, g.q, target, frame, fc.contacts, bound))
-      return GraspRating{};
+    if (!(target.friction > 0.0) || bound->ruledOut(arm, g.q)) return GraspRating{};
     const GraspQuality quality = evaluateContacts(
         graspContacts(arm, g.q, target, frame, fc.contacts), target.friction, frame, fc);
     return GraspRating{quality.force_closure, quality.quality};

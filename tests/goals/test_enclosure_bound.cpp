@@ -101,6 +101,21 @@ TEST_CASE("enclosure bound: a box pressed on its side, round its corners and ove
   CHECK(enclosureRuledOut(arm, q, box, objectFrame(box), {}));
 }
 
+TEST_CASE("enclosure bound: an outline with a needle vertex is left undecided") {
+  // A triangle whose apex turns the outline by almost half a turn: its normals there span
+  // nearly pi, which the bound does not collect, so it must not decide.
+  const Arm arm = loadArm("octarm");
+  const double kappa3 = 1.0 / 0.08;
+  const V c = wrapCentre(kappa3);
+  const SceneObject needle = SceneObject::makePolygon(
+      "needle", {c + V(-0.05, -0.01), c + V(0.05, -0.01), c + V(-0.05, -0.01 + 1e-9)});
+  const SceneObject box = SceneObject::makeBox("box", c, V(0.1, 0.02), 0.0);
+  const Configuration q = straightArm(kappa3, 0.08 * 2.0 * kPi / 3.0);
+  CHECK_FALSE(enclosureRuledOut(arm, q, needle, objectFrame(needle), {}));
+  // The same wrap round an ordinary box nearby is decided.
+  CHECK(enclosureRuledOut(arm, q, box, objectFrame(box), {}));
+}
+
 TEST_CASE("enclosure bound: never rules out an enclosing grasp (random wraps and targets)") {
   const Arm arm = loadArm("octarm");
   std::mt19937_64 rng(20261219);

@@ -433,8 +433,8 @@ TEST_CASE("motion verdicts from two threads equal those from one") {
     const Configuration a = test::randomConfiguration(scene.arm, rng);
     if (exact->isValid(a)) motions.emplace_back(a, nearby(scene.arm, a, 0.2, rng));
   }
-  // Verdicts, not check counts: a motion the other thread has just judged is answered
-  // from the validator's memory of recent motions, with no checks.
+  // Verdicts, not check counts: a motion the other thread has just certified is
+  // answered from the validator's memory of recent motions, with no checks.
   auto run = [&] {
     std::vector<std::pair<bool, double>> out;
     for (const auto& m : motions) {
@@ -453,7 +453,7 @@ TEST_CASE("motion verdicts from two threads equal those from one") {
   REQUIRE(y == single);
 }
 
-TEST_CASE("a motion asked about again gets the verdict it got, from memory") {
+TEST_CASE("a motion certified once is answered again from memory, with the same verdict") {
   std::mt19937 rng(35);
   const Scene scene = test::randomScene(rng);
   auto exact = std::make_shared<ExactPlanarChecker>(scene);
@@ -468,7 +468,8 @@ TEST_CASE("a motion asked about again gets the verdict it got, from memory") {
     const MotionCertificate again = setup.certified->certify(a, b);
     const MotionCertificate reference = fresh.certified->certify(a, b);
     REQUIRE(first.checks > 0);
-    CHECK(again.checks == 0);
+    // Valid motions are remembered; an invalid one is judged afresh.
+    CHECK((again.checks == 0) == reference.valid);
     CHECK(again.valid == reference.valid);
     CHECK(again.last_valid == reference.last_valid);
     // The state overloads answer alike from the same memory.

@@ -91,54 +91,42 @@ CertifiedMotionValidator::TargetClearance CertifiedMotionValidator::wrapClearanc
   return best;
 }
 
-namespace {
-bool sameConfiguration(const Configuration& x, const Configuration& y) {
-  return x.sections() == y.sections() && x.kappa == y.kappa && x.length == y.length &&
-         x.phi == y.phi;
-}
-}  // namespace
-
-const MotionCertificate* CertifiedMotionValidator::recentVerdict(const Configuration& a,
-                                                                 const Configuration& b,
-                                                                 bool need_last_valid) const {
+bool CertifiedMotionValidator::recentlyCertified(const Configuration& a,
+                                                 const Configuration& b) const {
   // The caller holds count_mutex_.
   for (std::size_t k = 0; k < recent_count_; ++k) {
     const RecentMotion& m = recent_[(recent_next_ + kRecentMotions - 1 - k) % kRecentMotions];
-    if (sameConfiguration(m.b, b) && sameConfiguration(m.a, a)) {
-      if (need_last_valid && !m.verdict.valid && !m.last_valid_known) return nullptr;
-      return &m.verdict;
-    }
+    if (sameConfiguration(m.b, b) && sameConfiguration(m.a, a)) return true;
   }
-  return nullptr;
+  return false;
 }
 
-void CertifiedMotionValidator::remember(const Configuration& a, const Configuration& b,
-                                        const MotionCertificate& verdict,
-                                        bool last_valid_known) const {
+void CertifiedMotionValidator::rememberCertified(const Configuration& a,
+                                                 const Configuration& b) const {
   std::lock_guard<std::mutex> lock(count_mutex_);
-  recent_[recent_next_] = {a, b, verdict, last_valid_known};
+  recent_[recent_next_] = {a, b};
   recent_next_ = (recent_next_ + 1) % kRecentMotions;
   recent_count_ = std::min(recent_count_ + 1, kRecentMotions);
 }
 
 MotionCertificate CertifiedMotionValidator::certify(const Configuration& a,
                                                     const Configuration& b) const {
+  MotionCertificate cert;
   {
     std::lock_guard<std::mutex> lock(count_mutex_);
-    if (const MotionCertificate* known = recentVerdict(a, b, true)) {
-      MotionCertificate cert = *known;
-      cert.checks = 0;  // nothing evaluated this time
+    if (recentlyCertified(a, b)) {
+      cert.valid = true;  // with no checks made this time
+      cert.last_valid = 1.0;
       return cert;
     }
   }
-  MotionCertificate cert;
   // The end first: most invalid motions end in an invalid state (OMPL does the same).
   if (!checker_->isValid(b)) {
     cert.checks = 1;
-  } else {
-    cert = certifyChecked(a, b, wrapClearance(a, b), 1);
+    return cert;
   }
-  remember(a, b, cert, true);
+  cert = certifyChecked(a, b, wrapClearance(a, b), 1);
+  if (cert.valid) rememberCertified(a, b);
   return cert;
 }
 
@@ -263,22 +251,26 @@ bool CertifiedMotionValidator::checkMotion(const ob::State* s1, const ob::State*
   const Configuration a = space_->configuration(s1), b = space_->configuration(s2);
   {
     std::lock_guard<std::mutex> lock(count_mutex_);
-    if (const MotionCertificate* known = recentVerdict(a, b, false)) {
-      countLocked(known->valid);
-      return known->valid;
+    if (recentlyCertified(a, b)) {
+      countLocked(true);
+      return true;
     }
   }
-  MotionCertificate cert;
-  if (checker_->isValid(b)) {
-    // One wrap test serves the quick rejection and the certification.
-    const TargetClearance clearance = wrapClearance(a, b);
-    if (!rejectQuickly(a, b, clearance != TargetClearance::None))
-      // The end's check counts as in certify(): both overloads have one budget, so a
-      // remembered verdict is the one either would compute.
-      cert = certifyChecked(a, b, clearance, 1);
+  if (!checker_->isValid(b)) {
+    count(false);
+    return false;
   }
+  // One wrap test serves the quick rejection and the certification.
+  const TargetClearance clearance = wrapClearance(a, b);
+  if (rejectQuickly(a, b, clearance != TargetClearance::None)) {
+    count(false);
+    return false;
+  }
+  // The end's check counts as in certify(): both overloads have one budget, so a
+  // remembered certificate is the one either would compute.
+  const MotionCertificate cert = certifyChecked(a, b, clearance, 1);
   count(cert.valid);
-  remember(a, b, cert, cert.valid);
+  if (cert.valid) rememberCertified(a, b);
   return cert.valid;
 }
 

@@ -10,13 +10,20 @@
 ///   nearest (the tube rolling round it);
 /// - for a circle, the direction from the backbone point to the centre.
 /// The bound samples the backbone coarsely (at most `coarse_step` apart, so every
-/// backbone point is within half a step of a sample), collects the features within
-/// that half step more of a sample, and finds the widest gap their directions leave on
-/// the circle of directions. The true normals lie inside the collected set, so their
-/// largest gap is at least as wide: when that gap is at least pi - enclosure_margin, no
-/// contact set can be enclosing. A backbone that may run inside the outline, or
-/// almost on it, leaves the nearest edge free or the normal to rounding: undecided.
+/// backbone point is within half a step of a sample), collects the edges and circle
+/// directions within that half step more of a sample, and finds the widest gap their
+/// directions leave on the circle of directions. The true normals lie inside the
+/// collected set or between the two collected normals of a vertex's edges (a vertex is
+/// never nearer than its edges), a stretch narrower than half a turn that cannot hold
+/// the widest gap; so the true normals' largest gap is at least as wide, and when it is at
+/// least pi - enclosure_margin no contact set can be enclosing. Undecided: a backbone
+/// that may run inside the outline or almost on it (the nearest edge is then free, or
+/// the normal a quotient of rounding errors), and an outline with a needle vertex (one
+/// whose edges' normals are half a turn apart).
 #pragma once
+
+#include <Eigen/Core>
+#include <vector>
 
 #include "cgrasp/goals/GraspContacts.h"
 
@@ -27,10 +34,41 @@ struct EnclosureBoundOptions {
   double enclosure_margin = 1e-6;  ///< rad: as ForceClosureOptions::enclosure_margin
 };
 
-/// True when no contact set that graspContacts(arm, q, target, frame, contacts) can
-/// report positively spans the plane with `enclosure_margin` to spare, so configuration
-/// `q` is not force closure on `target`. False means undecided, not enclosing. `frame`
-/// must be objectFrame(target): the bound takes its circle to hold the whole outline.
+/// The bound for one target, its outline's geometry prepared once. Immutable, so it can
+/// serve several threads.
+class EnclosureBound {
+ public:
+  /// `frame` must be objectFrame(target): the bound takes its circle to hold the whole
+  /// outline. `contacts` are the options graspContacts will be called with.
+  EnclosureBound(const SceneObject& target, const ObjectFrame& frame,
+                 const ContactOptions& contacts = {}, const EnclosureBoundOptions& options = {});
+
+  /// True when no contact set that graspContacts(arm, q, target, frame, contacts) can
+  /// report positively spans the plane with `enclosure_margin` to spare, so `q` is not
+  /// force closure on the target. False means undecided, not enclosing.
+  bool ruledOut(const Arm& arm, const Configuration& q) const;
+
+ private:
+  /// Marks what backbone points within `half_step` of `p` could touch (edges in
+  /// `edge_near`, circle directions in `arcs`); returns how much farther than that p
+  /// is from every feature (0 when some feature is near), or -1 when undecided.
+  double add(const Eigen::Vector2d& p, double half_step, double reach, std::vector<char>* edge_near,
+             std::vector<Eigen::Vector2d>* arcs) const;
+
+  ObjectFrame frame_;
+  ContactOptions contacts_;
+  EnclosureBoundOptions options_;
+  bool circle_ = false;
+  bool decidable_ = false;  // false: fewer than three vertices, or a needle vertex
+  Eigen::Vector2d center_ = Eigen::Vector2d::Zero();
+  double radius_ = 0.0;
+  std::vector<Eigen::Vector2d> vertices_;  // counter-clockwise (SceneObject::outline)
+  std::vector<Eigen::Vector2d> edges_;     // vertex i to vertex i + 1
+  std::vector<double> inverse_squared_length_;
+  std::vector<double> normals_;  // inward normal of edge i, as an angle in [0, 2 pi)
+};
+
+/// EnclosureBound(target, frame, contacts, options).ruledOut(arm, q), for one question.
 bool enclosureRuledOut(const Arm& arm, const Configuration& q, const SceneObject& target,
                        const ObjectFrame& frame, const ContactOptions& contacts,
                        const EnclosureBoundOptions& options = {});

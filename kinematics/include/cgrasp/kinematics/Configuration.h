@@ -43,6 +43,12 @@ struct Configuration {
   double totalLength() const { return length.sum(); }
 };
 
+/// True when a and b have the same sections and equal values, coordinate by coordinate.
+inline bool sameConfiguration(const Configuration& a, const Configuration& b) {
+  return a.sections() == b.sections() && a.kappa == b.kappa && a.length == b.length &&
+         a.phi == b.phi;
+}
+
 /// The angle x wrapped into [-pi, pi], as std::remainder(x, 2 pi) gives it; angles already
 /// there (every planar phi) skip the slow remainder.
 inline double wrapAngle(double x) {

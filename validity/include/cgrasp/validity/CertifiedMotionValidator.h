@@ -103,10 +103,10 @@ struct MotionCertificate {
   int checks = 0;           ///< configurations evaluated (margins or validity); 0 if remembered
 };
 
-/// Certified MotionValidator over a ContinuumStateSpace. Thread-safe. It remembers its
-/// verdicts on the last 16 motions it judged (a verdict depends on the two
-/// configurations alone), so a repeated question costs a comparison: planGrasp's
-/// verification of the path its simplifier has just certified is mostly that.
+/// Certified MotionValidator over a ContinuumStateSpace. Thread-safe. It remembers the
+/// last 16 motions it certified valid (a certificate depends on the two configurations
+/// alone), so a repeated question costs a comparison: planGrasp's verification of the
+/// path its simplifier has just certified is mostly that.
 class CertifiedMotionValidator : public ompl::base::MotionValidator {
  public:
   CertifiedMotionValidator(const ompl::base::SpaceInformationPtr& si, CollisionCheckerPtr checker,
@@ -152,22 +152,17 @@ class CertifiedMotionValidator : public ompl::base::MotionValidator {
   Eigen::Vector2d target_center_ = Eigen::Vector2d::Zero();
   double target_radius_ = 0.0;  ///< > 0 for a circle target
   double distal_need_ = 0.0;
-  // The motions judged last, newest at recent_next_ - 1: the simplifier asks again about
-  // motions it has judged (its second greedy pass), planGrasp verifies the path the
-  // simplifier has just certified, and a verdict depends on the two configurations
-  // alone, so a repeated question is answered from here. Guarded by count_mutex_.
+  // The motions certified last, newest at recent_next_ - 1: planGrasp verifies the path
+  // the simplifier has just certified, and a certificate depends on the two
+  // configurations alone, so a repeated question is answered from here. Only valid
+  // motions are kept (repeated invalid ones are rare). Guarded by count_mutex_.
   struct RecentMotion {
     Configuration a, b;
-    MotionCertificate verdict;
-    bool last_valid_known = true;  // false: judged by the two-argument checkMotion
   };
   static constexpr std::size_t kRecentMotions = 16;
-  /// The remembered verdict on a -> b, if any (one with a known last_valid state when
-  /// `need_last_valid`).
-  const MotionCertificate* recentVerdict(const Configuration& a, const Configuration& b,
-                                         bool need_last_valid) const;
-  void remember(const Configuration& a, const Configuration& b, const MotionCertificate& verdict,
-                bool last_valid_known) const;
+  /// Whether a -> b is among the recent certified motions (count_mutex_ held).
+  bool recentlyCertified(const Configuration& a, const Configuration& b) const;
+  void rememberCertified(const Configuration& a, const Configuration& b) const;
   mutable std::array<RecentMotion, kRecentMotions> recent_;
   mutable std::size_t recent_count_ = 0, recent_next_ = 0;
   mutable std::mutex count_mutex_;
