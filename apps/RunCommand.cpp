@@ -82,7 +82,8 @@ nlohmann::json resultJson(const RunResult& r) {
                          {"frame", e.frame},
                          {"cause", e.cause},
                          {"planned", e.planned},
-                         {"path_generation", e.path_generation}});
+                         {"path_generation", e.path_generation},
+                         {"problem", e.problem_updated ? "updated" : "rebuilt"}});
     }
     out["frames_seen"] = r.frames_seen;
     out["frame_check"] = {{"max", r.frame_check_max},
@@ -116,7 +117,7 @@ void printTableTwo(const RunResult& r) {
     for (const ReplanEvent& e : r.replans) {
       std::cout << "; at " << e.time << " s " << e.cause << ", "
                 << (e.planned ? "new path in " : "no path after ") << e.path_generation * 1e3
-                << " ms";
+                << " ms (problem " << (e.problem_updated ? "updated" : "rebuilt") << ")";
     }
     std::cout << '\n';
   }

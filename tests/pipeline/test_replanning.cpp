@@ -10,6 +10,8 @@
 #include "cgrasp/perception/DepthRenderer.h"
 #include "cgrasp/perception/SceneScript.h"
 #include "cgrasp/pipeline/GraspPipeline.h"
+#include "cgrasp/planners/GraspPlanning.h"
+#include "cgrasp/planners/GraspProblem.h"
 #include "cgrasp/validity/ExactPlanarChecker.h"
 #include "support/CliRun.h"
 
@@ -110,6 +112,12 @@ TEST_CASE("replanning: an obstacle that slides into the path is gone round, neve
   CHECK(seen.result.replans.front().planned);
   CHECK(seen.result.segments.size() == seen.result.replans.size() + 1);
   CHECK(seen.result.frames_seen > 10);
+  // The target stayed put: the replan updated the problem (its grasps kept) rather than
+  // building it, and what it planned holds in a problem built afresh from its scene.
+  for (const ReplanEvent& e : seen.result.replans) CHECK(e.problem_updated);
+  REQUIRE(seen.result.scene.has_value());
+  const GraspProblem fresh(*seen.result.scene);
+  CHECK(verifyGraspPath(fresh, seen.result.plan.path));
   // What the arm did kept clear of the obstacle at every measured instant.
   CHECK(closestApproach(script, seen, mover) > 0.0);
   // And it ended on the target as it stands: touching, pressing no deeper than allowed.
@@ -130,6 +138,13 @@ TEST_CASE("replanning: a target pushed aside is grasped where it went") {
   REQUIRE(seen.result.status == RunStatus::kGrasped);
   REQUIRE(!seen.result.replans.empty());
   CHECK(seen.result.replans.front().cause.find("the target moved") != std::string::npos);
+  // A moved target has new grasps: the problem is built anew; for an obstacle, updated.
+  for (const ReplanEvent& e : seen.result.replans) {
+    INFO(e.cause);
+    CHECK(e.problem_updated == (e.cause.find("the target moved") == std::string::npos));
+  }
+  REQUIRE(seen.result.scene.has_value());
+  CHECK(verifyGraspPath(GraspProblem(*seen.result.scene), seen.result.plan.path));
   // The grasp reached wraps the target where the script left it.
   const double margin = finalTargetMargin(script, seen, script.duration);
   CHECK(margin > -script.scene.squeeze - 0.002);

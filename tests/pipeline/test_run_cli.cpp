@@ -137,6 +137,7 @@ TEST_CASE("run --frames replans on the frames render-depth --script wrote") {
   REQUIRE(!j["replans"].empty());
   CHECK(j["replans"][0]["cause"].get<std::string>().find("the target moved") == 0);
   CHECK(j["replans"][0]["planned"] == true);
+  CHECK(j["replans"][0]["problem"] == "rebuilt");  // a moved target has new grasps
 
   // Bad input: one line, exit 2.
   for (const std::string& bad :

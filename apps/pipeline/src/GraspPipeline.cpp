@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cgrasp/common/InputError.h"
@@ -96,11 +97,20 @@ Scene planningScene(const RunRequest& request, const std::vector<SceneObject>& o
   return scene;
 }
 
-/// Whether every motion of `path` is certified in `scene`: the checker and certified
-/// motion validator of the scene's GraspProblem, the ones planning uses (its goal is lazy,
-/// so nothing of it is evaluated here).
-bool pathClear(const Scene& scene, const std::vector<Configuration>& path) {
-  const GraspProblem problem(scene);
+/// `live` made the problem of `scene`: built the first time, then updated
+/// (GraspProblem::update keeps what still holds, and rebuilds itself only when the target
+/// changed). True when it was updated, not built.
+bool prepareProblem(std::optional<GraspProblem>& live, const Scene& scene) {
+  if (!live) {
+    live.emplace(scene);
+    return false;
+  }
+  return !live->update(scene).rebuilt;
+}
+
+/// Whether every motion of `path` is certified by `problem`'s checker and certified
+/// motion validator, the ones planning uses (its goal is lazy: nothing of it is evaluated).
+bool pathClear(const GraspProblem& problem, const std::vector<Configuration>& path) {
   const ompl::base::SpaceInformationPtr& si = problem.simpleSetup()->getSpaceInformation();
   ompl::base::ScopedState<> a(si), b(si);
   problem.space()->setConfiguration(a.get(), path.front());
@@ -111,6 +121,10 @@ bool pathClear(const Scene& scene, const std::vector<Configuration>& path) {
     if (!si->checkMotion(a.get(), b.get())) return false;
   }
   return true;
+}
+
+bool pathClear(const Scene& scene, const std::vector<Configuration>& path) {
+  return pathClear(GraspProblem(scene), path);
 }
 
 /// The obstacle of `scene` that blocks `path` (checked one at a time), or "an obstacle".
@@ -132,22 +146,26 @@ std::string millimetres(double metres) {
   return os.str();
 }
 
-/// Plans in `scene`: the plan, its timings, or why not (status and reason set).
-bool planIn(const Scene& scene, const PlanRequest& request, PlanResult* plan, RunTimes* times,
-            RunStatus* status, std::string* reason) {
-  GraspProblem problem(scene);
-  times->grasp_generation =
-      problem.timings().object_circles + problem.timings().grasping_configurations;
+/// Plans in `scene` with `live` made its problem (prepareProblem): the plan, its timings
+/// (an updated problem generated no grasps; its set-up is the update), or why not (status
+/// and reason set). `updated` says whether the problem was updated rather than built.
+bool planIn(std::optional<GraspProblem>& live, const Scene& scene, const PlanRequest& request,
+            PlanResult* plan, RunTimes* times, RunStatus* status, std::string* reason,
+            bool* updated) {
+  *updated = prepareProblem(live, scene);
+  GraspProblem& problem = *live;
+  const GraspTimings& built = problem.timings();
+  times->grasp_generation = *updated ? 0.0 : built.object_circles + built.grasping_configurations;
+  const double setup = *updated ? built.update : built.problem_setup;
   if (!problem.goal()) {
     *status = RunStatus::kNotGraspable;
     *reason = problem.reason();
-    times->path_generation = problem.timings().problem_setup;
+    times->path_generation = setup;
     return false;
   }
   *plan = planGrasp(problem, request);
   const PlanTimings& t = plan->timings;
-  times->path_generation =
-      problem.timings().problem_setup + t.planning + t.simplification + t.verification;
+  times->path_generation = setup + t.planning + t.simplification + t.verification;
   if (plan->status != PlanStatus::Exact) {
     *status = RunStatus::kNoPath;
     *reason = plan->reason.empty() ? "no certified path in time" : plan->reason;
@@ -261,8 +279,12 @@ RunResult runGrasp(const RunRequest& request, GraspExecutor& executor) {
   Scene scene = planningScene(request, result.objects, static_cast<size_t>(target), request.start);
   result.scene = scene;
 
-  // Grasping configurations and the path.
-  if (!planIn(scene, request.plan, &result.plan, &result.times, &result.status, &result.reason)) {
+  // Grasping configurations and the path. The problem lives on: every new frame updates it
+  // (the monitor's checks, replans with the target as planned) instead of building anew.
+  std::optional<GraspProblem> live;
+  bool updated = false;
+  if (!planIn(live, scene, request.plan, &result.plan, &result.times, &result.status,
+              &result.reason, &updated)) {
     return result;
   }
 
@@ -329,6 +351,16 @@ RunResult runGrasp(const RunRequest& request, GraspExecutor& executor) {
     }
     return seen_now;
   };
+  // A target within the tolerance of where it was planned is taken as planned, as the
+  // monitor judges the path: the problem is then updated, its grasps kept, not rebuilt. Its
+  // centroid stays the planned one, so that drift adds up to the tolerance.
+  const auto keepPlannedTarget = [&](Look* now) {
+    if ((now->centroid - target_centroid).norm() > replan.target_tolerance) return;
+    SceneObject kept = planned_target;
+    kept.id = now->scene.target;
+    now->scene.objects[static_cast<size_t>(now->scene.targetIndex())] = kept;
+    now->centroid = target_centroid;
+  };
   const auto judgeFrame = [&](double t, const Configuration& setpoint,
                               const Configuration& measured) {
     std::optional<Look> now = look(segment_start + t, measured);
@@ -339,16 +371,14 @@ RunResult runGrasp(const RunRequest& request, GraspExecutor& executor) {
     } else {
       // The rest of the path, from where the arm is, among the obstacles as they are now,
       // with the target as planned (it has not moved beyond the tolerance).
-      Scene check = now->scene;
-      SceneObject kept = planned_target;
-      kept.id = check.target;
-      check.objects[static_cast<size_t>(check.targetIndex())] = kept;
+      keepPlannedTarget(&*now);
       std::vector<Configuration> rest{measured, setpoint};
       for (size_t i = 0; i < segment->path.size(); ++i) {
         if (segment->trajectory.waypoint_times[i] > t) rest.push_back(segment->path[i]);
       }
-      if (pathClear(check, rest)) return true;
-      cause = blockingObstacle(check, rest) + " entered the path";
+      prepareProblem(live, now->scene);
+      if (pathClear(*live, rest)) return true;
+      cause = blockingObstacle(now->scene, rest) + " entered the path";
     }
     seen = std::move(now->scene);
     seen_objects = std::move(now->objects);
@@ -417,14 +447,16 @@ RunResult runGrasp(const RunRequest& request, GraspExecutor& executor) {
     // While holding, each attempt gets at most a frame period: a newer frame is due then.
     PlanRequest retry = request.plan;
     while (allowed) {
-      planned = planIn(next, retry, &plan, &times, &status, &why);
+      planned = planIn(live, next, retry, &plan, &times, &status, &why, &updated);
       retry.time = std::min(request.plan.time, replan.frame_period);
       event.path_generation += times.path_generation;
+      event.problem_updated = updated;
       if (planned || waited >= replan.wait_limit) break;
       const double step = executor.hold(replan.frame_period);
       waited += step;
       segment_start += step;
       if (std::optional<Look> now = look(segment_start, from)) {
+        keepPlannedTarget(&*now);
         next = std::move(now->scene);
         next.start = from;
         seen_objects = std::move(now->objects);

@@ -87,6 +87,9 @@ struct ReplanEvent {
   double path_generation = 0.0;  ///< s spent planning (every attempt)
   double waited = 0.0;           ///< s held without a path, looking for one
   bool planned = false;          ///< false: no certified path from where the arm halted
+  /// The last attempt updated the problem (obstacles and start changed, the target taken
+  /// as planned) rather than building it anew (the target moved beyond the tolerance).
+  bool problem_updated = false;
 };
 
 /// One stretch of the execution, between the start or a halt and the next halt or the end.
