@@ -8,6 +8,7 @@
 //   build/benchmarks/bench_plan_suite                       # 100 scenes, seed 1, 1-12 obstacles
 //   build/benchmarks/bench_plan_suite --count 100 --seed 3 --obstacles 1 12
 //   build/benchmarks/bench_plan_suite --scenes DIR          # the *.yaml of `cgrasp generate`
+//   build/benchmarks/bench_plan_suite --any-grasp           # as `cgrasp plan --any-grasp`
 //
 // Generated scenes go through the scene writer and parser first, so they are exactly what
 // `cgrasp generate` writes and `cgrasp plan` reads. Each scene is planned `--repeat` times
@@ -55,12 +56,15 @@ struct Run {
   PlanTimings plan;
 };
 
+// Problem options for every run: the defaults, or without the force-closure preference.
+GraspProblemOptions g_problem_options;
+
 Run planOnce(const Scene& scene, const std::string& planner, unsigned int seed,
              bool evaluate_goal = false) {
   ompl::RNG::setSeed(seed);
   Run run;
   const auto t0 = std::chrono::steady_clock::now();
-  GraspProblem problem(scene);
+  GraspProblem problem(scene, g_problem_options);
   // The planner alone: the whole goal admitted and rated before planning.
   if (evaluate_goal && problem.goal()) problem.goal()->entries();
   PlanRequest request;
@@ -102,10 +106,12 @@ int main(int argc, char** argv) {
       repeat = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--scenes" && i + 1 < argc) {
       dir = argv[++i];
+    } else if (a == "--any-grasp") {
+      g_problem_options.goal.prefer_force_closure = false;
     } else {
       std::fprintf(stderr,
                    "usage: bench_plan_suite [--count N] [--seed S] [--obstacles MIN MAX] "
-                   "[--repeat R] [--scenes DIR]\n");
+                   "[--repeat R] [--scenes DIR] [--any-grasp]\n");
       return 2;
     }
   }
@@ -173,7 +179,7 @@ int main(int argc, char** argv) {
     }
     if (obstacles.empty()) continue;
     ompl::RNG::setSeed(s);
-    GraspProblem problem(scene);
+    GraspProblem problem(scene, g_problem_options);
     const PlanResult first = planGrasp(problem, {});
     if (first.status != PlanStatus::Exact) continue;
     Scene moved = scene;

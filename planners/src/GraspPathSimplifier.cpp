@@ -100,6 +100,9 @@ bool retarget(og::PathGeometric& path, const ob::GoalSampleableRegion& goal, uns
     for (size_t k = 0, tried = 0; k < order.size() && tried < tries; ++k) {
       if (order[k].first >= remaining[i] * (1.0 - 1e-9)) break;  // no shorter
       auto& [g, slot] = goals[order[k].second];
+      // A slot's first evaluation (admission, rating, replacement draws) can cost as much as
+      // the motion: it counts as a try whether or not the member is then worth a motion.
+      ++tried;
       if (slot >= 0) {
         // A slot's member may be a replacement draw near its spread configuration.
         if (lazy->member(static_cast<size_t>(slot)) == nullptr) continue;
@@ -107,7 +110,6 @@ bool retarget(og::PathGeometric& path, const ob::GoalSampleableRegion& goal, uns
         slot = -1;
         if (si->distance(states[i], g) >= remaining[i] * (1.0 - 1e-9)) continue;
       }
-      ++tried;
       if (si->isValid(g) && si->checkMotion(states[i], g)) {
         for (size_t j = i + 1; j < states.size(); ++j) si->freeState(states[j]);
         states.resize(i + 1);

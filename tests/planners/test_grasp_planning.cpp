@@ -2,7 +2,11 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <memory>
 
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/MotionBounds.h"
@@ -276,6 +280,58 @@ TEST_CASE("pulling waypoints shortens detours that vertex reduction keeps") {
     if (length[1] < 0.99 * length[0]) ++shorter;
   }
   CHECK(shorter >= 3);
+}
+
+TEST_CASE("retargeting evaluates at most retarget_goals slots of a lazy goal per waypoint") {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  // A lazy goal over operation 1's grasps whose admission rejects two of every three
+  // draws (by a hash of the configuration, standing in for clutter): a rejected slot costs
+  // its replacement draws and gives retargeting nothing, so it counts as a try. The path
+  // runs to the member farthest from the start, so every other slot is nearer.
+  const Scene scene = loadScene(kScenes + "op1_grasp_lift.yaml");
+  GraspProblem problem(scene);
+  const ompl::base::SpaceInformationPtr& si = problem.simpleSetup()->getSpaceInformation();
+  GraspGoal::Options options;
+  options.lazy = true;
+  options.oversample = 2;
+  options.fallback_oversample = 2;
+  auto admissions = std::make_shared<int>(0);
+  options.admit = [admissions](const GraspConfiguration& g) {
+    ++*admissions;
+    const double h = std::abs(std::sin(1e4 * (g.q.kappa.sum() + g.q.length.sum())));
+    return h < 1.0 / 3.0;
+  };
+  ompl::base::ScopedState<> start(problem.space());
+  problem.space()->setConfiguration(start.get(), scene.start);
+  for (unsigned int tries : {1U, 2U, 4U}) {
+    INFO("retarget_goals " << tries);
+    GraspGoal goal(si, problem.graspSets(), options);
+    std::vector<std::pair<double, size_t>> by_distance;
+    for (size_t i = 0; i < goal.slotCount(); ++i) {
+      by_distance.emplace_back(si->distance(start.get(), goal.slotState(i)), i);
+    }
+    std::sort(by_distance.rbegin(), by_distance.rend());
+    const GraspGoal::Entry* far = nullptr;
+    size_t far_slot = 0;
+    for (const auto& [d, i] : by_distance) {
+      if ((far = goal.member(i)) != nullptr) {
+        far_slot = i;
+        break;
+      }
+    }
+    REQUIRE(far != nullptr);
+    ompl::geometric::PathGeometric path(si, start.get(), goal.memberState(far_slot));
+    SimplifyOptions o;
+    o.retarget_goals = tries;
+    o.pull_rounds = 0;
+    o.shortcut_attempts = 0;
+    const size_t before = goal.evaluatedCount();
+    simplifyGraspPath(path, &goal, o);
+    CHECK(goal.evaluatedCount() - before <= tries);
+    // Whatever it ends on is a member: retargeting never leaves the goal.
+    CHECK(goal.find(path.getState(path.getStateCount() - 1)) != nullptr);
+  }
+  CHECK(*admissions > 0);
 }
 
 TEST_CASE("infeasible scenes are reported with a reason, not planned") {

@@ -21,7 +21,9 @@ namespace cgrasp {
 
 struct SimplifyOptions {
   unsigned int shortcut_attempts = 100;  ///< OMPL shortcutPath's maxSteps
-  unsigned int retarget_goals = 32;      ///< nearest goal configurations tried per waypoint
+  /// Nearest goal configurations tried per waypoint; of a lazy GraspGoal, a slot's first
+  /// evaluation counts as a try whether or not its member is then worth a motion.
+  unsigned int retarget_goals = 32;
   unsigned int pull_rounds = 3;  ///< passes pulling waypoints towards their neighbours' midpoint
 };
 
