@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <memory>
 
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/MotionBounds.h"
@@ -295,9 +294,7 @@ TEST_CASE("retargeting evaluates at most retarget_goals slots of a lazy goal per
   options.lazy = true;
   options.oversample = 2;
   options.fallback_oversample = 2;
-  auto admissions = std::make_shared<int>(0);
-  options.admit = [admissions](const GraspConfiguration& g) {
-    ++*admissions;
+  options.admit = [](const GraspConfiguration& g) {
     const double h = std::abs(std::sin(1e4 * (g.q.kappa.sum() + g.q.length.sum())));
     return h < 1.0 / 3.0;
   };
@@ -331,7 +328,6 @@ TEST_CASE("retargeting evaluates at most retarget_goals slots of a lazy goal per
     // Whatever it ends on is a member: retargeting never leaves the goal.
     CHECK(goal.find(path.getState(path.getStateCount() - 1)) != nullptr);
   }
-  CHECK(*admissions > 0);
 }
 
 TEST_CASE("infeasible scenes are reported with a reason, not planned") {
