@@ -58,7 +58,8 @@ class GraspGoal : public ompl::base::GoalSampleableRegion {
  public:
   struct Options {
     /// Target number of goal configurations; every feasible family gets at least one,
-    /// so more are stored when there are more families than this.
+    /// so more are stored when there are more families than this, and fewer when a
+    /// family's spread comes back short (GraspFamily::enumerate).
     unsigned int count = 64;
     std::uint64_t seed = 1;
     double threshold = 1e-9;  ///< ball radius in the state space's metric
