@@ -28,16 +28,6 @@ std::string num(double v) {
   return os.str();
 }
 
-Eigen::Vector2d areaCentroid(const std::vector<Eigen::Vector2d>& p, double area) {
-  Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector2d& a = p[i];
-    const Eigen::Vector2d& b = p[(i + 1) % p.size()];
-    c += (a + b) * (a.x() * b.y() - b.x() * a.y());
-  }
-  return c / (6.0 * area);
-}
-
 double median(std::vector<double>& v) {
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
@@ -254,7 +244,7 @@ DetectionResult ObjectDetector::detect(const DepthImage& depth, const RgbImage* 
       continue;
     }
     obj.area = signedArea(obj.outline);
-    obj.centroid = areaCentroid(obj.outline, obj.area);
+    obj.centroid = areaCentroid(obj.outline);
     obj.points = static_cast<int>(end - begin);
     heights_.clear();
     Eigen::Vector3d color_sum = Eigen::Vector3d::Zero();

@@ -18,16 +18,6 @@ bool insideConvex(const std::vector<Eigen::Vector2d>& ccw, const Eigen::Vector2d
   return true;
 }
 
-Eigen::Vector2d areaCentroid(const std::vector<Eigen::Vector2d>& p, double area) {
-  Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector2d& a = p[i];
-    const Eigen::Vector2d& b = p[(i + 1) % p.size()];
-    c += (a + b) * (a.x() * b.y() - b.x() * a.y());
-  }
-  return c / (6.0 * area);
-}
-
 class Judge {
  public:
   Judge(const std::vector<std::int32_t>& pixel_object, const std::vector<int>& group,
@@ -122,7 +112,7 @@ void join(DetectedObject* into, const DetectedObject& part, double simplify) {
   if (into->has_color) into->color = (wa * into->color + wb * part.color) / (wa + wb);
   into->outline = simplifyConvexPolygon(convexHull(joined), simplify);
   into->area = signedArea(into->outline);
-  into->centroid = areaCentroid(into->outline, into->area);
+  into->centroid = areaCentroid(into->outline);
   into->points += part.points;
   into->height = std::max(into->height, part.height);
   into->truncated = into->truncated || part.truncated;

@@ -48,20 +48,6 @@ std::string servoActuator(const std::string& joint, double kp, double tau, doubl
   return os.str();
 }
 
-/// Polygon area centroid (counter-clockwise vertices).
-Eigen::Vector2d centroid(const std::vector<Eigen::Vector2d>& p) {
-  Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  double a = 0.0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector2d& u = p[i];
-    const Eigen::Vector2d& v = p[(i + 1) % p.size()];
-    const double w = cross(u, v);
-    a += w;
-    c += w * (u + v);
-  }
-  return c / (3.0 * a);
-}
-
 void objectXml(std::ostringstream& body, std::ostringstream& assets, const SceneObject& o,
                size_t index, const PhysicsOptions& options) {
   const std::string name = objectName(index);
@@ -89,7 +75,7 @@ void objectXml(std::ostringstream& body, std::ostringstream& assets, const Scene
   }
   // A polygon: its convex parts as prism meshes (MuJoCo collides convex hulls only).
   const std::vector<Eigen::Vector2d> outline = o.outline();
-  const Eigen::Vector2d c = centroid(outline);
+  const Eigen::Vector2d c = areaCentroid(outline);
   const double area = signedArea(outline);
   body << "    <body name=\"" << name << "\" pos=\"" << c.x() << " " << -c.y() << " " << half_h
        << "\">\n      <freejoint/>\n";

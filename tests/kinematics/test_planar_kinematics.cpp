@@ -1,8 +1,10 @@
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <random>
 
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
+#include "cgrasp/kinematics/PlanarPrimitives.h"
 #include "support/ReferenceBackbone.h"
 
 using namespace cgrasp;
@@ -112,4 +114,53 @@ TEST_CASE("backbone samples lie on the section arcs and end at the tips") {
   const PlanarPose mid = planarPointOnSection(q, 1, 0.1);
   const test::ReferencePose ref = test::integrateBackbone(q, 400, 1, 0.1);
   CHECK(std::abs(mid.point.x() - static_cast<double>(ref.x)) < 1e-9);
+}
+
+TEST_CASE("a polygon's area centroid matches shapes of known centroid and a grid integral") {
+  using V = Eigen::Vector2d;
+  // A triangle's area centroid is its vertex mean, in either orientation.
+  const std::vector<V> triangle{V(0, 0), V(3, 0), V(0, 3)};
+  CHECK((areaCentroid(triangle) - V(1, 1)).norm() < 1e-12);
+  const std::vector<V> reversed(triangle.rbegin(), triangle.rend());
+  CHECK((areaCentroid(reversed) - V(1, 1)).norm() < 1e-12);
+  // An L of two unit-height rectangles, [0,3]x[0,1] and [0,1]x[1,3]: area-weighted means.
+  const std::vector<V> ell{V(0, 0), V(3, 0), V(3, 1), V(1, 1), V(1, 3), V(0, 3)};
+  const V expected = (3.0 * V(1.5, 0.5) + 2.0 * V(0.5, 2.0)) / 5.0;
+  CHECK((areaCentroid(ell) - expected).norm() < 1e-12);
+  // A vertex mean is not an area centroid: extra vertices along an edge move the mean only.
+  const std::vector<V> square{V(0, 0), V(0.1, 0), V(0.2, 0), V(0.3, 0), V(1, 0), V(1, 1), V(0, 1)};
+  CHECK((areaCentroid(square) - V(0.5, 0.5)).norm() < 1e-12);
+  // A random star-shaped polygon against a midpoint-rule integral over a fine grid.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> radius(0.3, 1.0);
+  std::vector<V> star;
+  for (int i = 0; i < 9; ++i) {
+    const double a = 2.0 * M_PI * i / 9.0;
+    star.push_back(V(0.4, -0.2) + radius(rng) * V(std::cos(a), std::sin(a)));
+  }
+  auto inside = [&star](const V& p) {  // even-odd crossings of a ray towards +x
+    bool in = false;
+    for (size_t i = 0, j = star.size() - 1; i < star.size(); j = i++) {
+      if ((star[i].y() > p.y()) != (star[j].y() > p.y()) &&
+          p.x() < star[j].x() + (p.y() - star[j].y()) * (star[i].x() - star[j].x()) /
+                                    (star[i].y() - star[j].y()))
+        in = !in;
+    }
+    return in;
+  };
+  const int n = 800;
+  const double lo = -1.0, step = 2.6 / n;
+  V sum = V::Zero();
+  double count = 0.0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const V p(lo + (i + 0.5) * step, lo + (j + 0.5) * step);
+      if (inside(p)) {
+        sum += p;
+        count += 1.0;
+      }
+    }
+  }
+  CHECK((areaCentroid(star) - sum / count).norm() < 2e-3);
+  CHECK(count * step * step == Approx(signedArea(star)).epsilon(5e-3));
 }

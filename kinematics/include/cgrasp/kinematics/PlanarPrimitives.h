@@ -1,7 +1,7 @@
 /// \file PlanarPrimitives.h
 /// The few 2-D primitives of the table plane (x, z) that every module uses: cross
-/// products, the perpendicular, and the signed area of a polygon. One home, so that an
-/// orientation convention is written once.
+/// products, the perpendicular, and the signed area and area centroid of a polygon. One home, so
+/// that an orientation convention is written once.
 #pragma once
 
 #include <Eigen/Core>
@@ -30,6 +30,21 @@ inline double signedArea(const std::vector<Eigen::Vector2d>& polygon) {
   for (size_t i = 0; i < polygon.size(); ++i)
     area += cross(polygon[i], polygon[(i + 1) % polygon.size()]);
   return 0.5 * area;
+}
+
+/// Centroid of a polygon's area (not of its vertices), either orientation; undefined for
+/// a polygon of zero area.
+inline Eigen::Vector2d areaCentroid(const std::vector<Eigen::Vector2d>& polygon) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double twice_area = 0.0;
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % polygon.size()];
+    const double w = cross(a, b);
+    twice_area += w;
+    sum += w * (a + b);
+  }
+  return sum / (3.0 * twice_area);
 }
 
 }  // namespace cgrasp
