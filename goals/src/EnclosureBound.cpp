@@ -6,6 +6,7 @@
 
 #include "OutlineGeometry.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
+#include "cgrasp/kinematics/PlanarPrimitives.h"
 
 namespace cgrasp {
 
@@ -43,6 +44,28 @@ double widestGap(std::vector<Eigen::Vector2d>& arcs) {
   return std::max(gap, arcs.front().x() + kTwoPi - covered);
 }
 
+/// Squared distance from p to the segment [a, b].
+double segmentPointDistance2(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                             const Eigen::Vector2d& p) {
+  const Eigen::Vector2d ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (p - a - t * ab).squaredNorm();
+}
+
+/// Squared distance between the segments [a, b] and [c, d]: 0 where they cross, else the
+/// nearest of an end to the other segment.
+double segmentDistance2(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                        const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+  const double abc = cross(a, b, c), abd = cross(a, b, d);
+  const double cda = cross(c, d, a), cdb = cross(c, d, b);
+  if (((abc > 0.0 && abd < 0.0) || (abc < 0.0 && abd > 0.0)) &&
+      ((cda > 0.0 && cdb < 0.0) || (cda < 0.0 && cdb > 0.0)))
+    return 0.0;
+  return std::min({segmentPointDistance2(a, b, c), segmentPointDistance2(a, b, d),
+                   segmentPointDistance2(c, d, a), segmentPointDistance2(c, d, b)});
+}
+
 }  // namespace
 
 EnclosureBound::EnclosureBound(const SceneObject& target, const ObjectFrame& frame,
@@ -59,8 +82,8 @@ EnclosureBound::EnclosureBound(const SceneObject& target, const ObjectFrame& fra
   if (n < 3) return;
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d ab = vertices_[(i + 1) % n] - vertices_[i];
-    edges_.push_back(ab);
-    inverse_squared_length_.push_back(1.0 / ab.squaredNorm());
+    edge_middles_.push_back(vertices_[i] + 0.5 * ab);
+    edge_half_lengths_.push_back(0.5 * ab.norm());
     // Counter-clockwise: the interior is to the left of each edge.
     normals_.push_back(angleOf(Eigen::Vector2d(-ab.y(), ab.x())));
   }
@@ -73,69 +96,45 @@ EnclosureBound::EnclosureBound(const SceneObject& target, const ObjectFrame& fra
   }
 }
 
-double EnclosureBound::add(const Eigen::Vector2d& p, double half_step, double reach,
-                           std::vector<char>* edge_near, std::vector<Eigen::Vector2d>* arcs) const {
+double EnclosureBound::addCircle(const Eigen::Vector2d& p, double half_step, double reach,
+                                 std::vector<Eigen::Vector2d>* arcs) const {
   const double threshold = reach + half_step + kSampleSlack;
   const double spread = half_step + kSampleSlack;
-  const double beyond = (p - frame_.reference).norm() - (frame_.radius + threshold);
-  if (beyond > 0.0) return beyond;
-  if (circle_) {
-    const Eigen::Vector2d d = p - center_;
-    const double rho = d.norm();
-    if (rho - radius_ > threshold) return rho - radius_ - threshold;
-    if (rho <= spread + kClearance) return -1.0;  // the direction to the centre is free
-    // Points within `spread` of p see the centre within asin(spread / rho) of p's view.
-    const double half_width = std::asin(spread / rho);
-    double lo = angleOf(-d) - half_width;
-    if (lo < 0.0) lo += kTwoPi;
-    arcs->emplace_back(lo, 2.0 * half_width);
-    return 0.0;
-  }
-  const double threshold2 = threshold * threshold;
-  double nearest2 = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < vertices_.size(); ++i) {
-    const Eigen::Vector2d ap = p - vertices_[i];
-    const double t = std::clamp(ap.dot(edges_[i]) * inverse_squared_length_[i], 0.0, 1.0);
-    const double d2 = (ap - t * edges_[i]).squaredNorm();
-    nearest2 = std::min(nearest2, d2);
-    if (d2 <= threshold2) (*edge_near)[i] = 1;
-  }
-  const double nearest = std::sqrt(nearest2);
-  // A point inside has the nearest edge's normal, whichever edge that is. Outside the
-  // enclosing circle is outside the outline.
-  const bool may_be_inside = (p - frame_.reference).squaredNorm() <= frame_.radius * frame_.radius;
-  if (nearest <= spread + kClearance || (may_be_inside && detail::insidePolygon(vertices_, p)))
-    return -1.0;
-  return std::max(0.0, nearest - threshold);
+  const Eigen::Vector2d d = p - center_;
+  const double rho = d.norm();
+  if (rho - radius_ > threshold) return rho - radius_ - threshold;
+  if (rho <= spread + kClearance) return -1.0;  // the direction to the centre is free
+  // Points within `spread` of p see the centre within asin(spread / rho) of p's view.
+  const double half_width = std::asin(spread / rho);
+  double lo = angleOf(-d) - half_width;
+  if (lo < 0.0) lo += kTwoPi;
+  arcs->emplace_back(lo, 2.0 * half_width);
+  return 0.0;
 }
 
-bool EnclosureBound::ruledOut(const Arm& arm, const Configuration& q) const {
-  if (!decidable_) return false;
-  std::vector<char> edge_near(vertices_.size(), 0);
+bool EnclosureBound::circleRuledOut(const Arm& arm, const Configuration& q,
+                                    const PlanarPose* tips) const {
   std::vector<Eigen::Vector2d> arcs;  // (lo, width) of directions collected
-  const int n = q.sections();
-  std::vector<PlanarPose> tips(static_cast<size_t>(n) + 1);
-  planarTips(q, tips.data());
   const double step = std::max(options_.coarse_step, 1e-4);
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < q.sections(); ++i) {
     const double kappa = q.kappa[i];
     const double s = q.length[i];
     const int steps = std::max(1, static_cast<int>(std::ceil(s / step)));
     const double h = s / steps;
     const double reach = arm.section(i).radius + contacts_.contact_tolerance;
     // Samples by turning the chord, as graspContacts steps (kSampleSlack covers the drift).
-    const PlanarPose& base = tips[static_cast<size_t>(i)];
+    const PlanarPose& base = tips[i];
     Eigen::Vector2d chord = h * sinc(0.5 * kappa * h) * tangentAt(base.heading + 0.5 * kappa * h);
     const double c = std::cos(kappa * h), sn = std::sin(kappa * h);
     Eigen::Vector2d p = base.point;
     int skip_until = -1;
     for (int k = 0; k <= steps; ++k) {
-      if (k == steps) p = tips[static_cast<size_t>(i) + 1].point;
+      if (k == steps) p = tips[i + 1].point;
       if (k > skip_until) {
-        const double beyond = add(p, 0.5 * h, reach, &edge_near, &arcs);
+        const double beyond = addCircle(p, 0.5 * h, reach, &arcs);
         if (beyond < 0.0) return false;
         // The backbone moves at most h per sample: the samples within p's margin are
-        // farther than the threshold from every feature, and outside, too.
+        // farther than the threshold from the circle, too.
         const double free_steps = std::floor(beyond / h * (1.0 - 1e-9));
         if (free_steps >= 1.0) skip_until = k + static_cast<int>(std::min(free_steps, 1e9));
       }
@@ -143,10 +142,77 @@ bool EnclosureBound::ruledOut(const Arm& arm, const Configuration& q) const {
       chord = Eigen::Vector2d(c * chord.x() - sn * chord.y(), sn * chord.x() + c * chord.y());
     }
   }
-  for (size_t i = 0; i < edge_near.size(); ++i) {
-    if (edge_near[i]) arcs.emplace_back(normals_[i], 0.0);
+  return widestGap(arcs) >= kPi - options_.enclosure_margin + kAngleSlack;
+}
+
+bool EnclosureBound::polygonRuledOut(const Arm& arm, const Configuration& q,
+                                     const PlanarPose* tips) const {
+  const size_t n = vertices_.size();
+  // Inside the outline, the contacts' normals are the nearest edge's, which need not be
+  // near: undecided. The backbone is connected, so it gets inside only by crossing the
+  // outline, which a chord within its slack of an edge shows below; only its base can
+  // be inside unseen.
+  const Eigen::Vector2d& base_point = tips[0].point;
+  if ((base_point - frame_.reference).squaredNorm() <= frame_.radius * frame_.radius &&
+      detail::insidePolygon(vertices_, base_point))
+    return false;
+  std::vector<char> edge_near(n, 0);
+  // Each section is cut into chords whose arcs stray at most `sagitta` from them, so every
+  // backbone point lies within that of the chord polyline.
+  const double sagitta_cap = std::max(options_.chord_sagitta, 1e-6);
+  for (int i = 0; i < q.sections(); ++i) {
+    const double kappa = q.kappa[i];
+    const double s = q.length[i];
+    const double bend = std::abs(kappa);
+    // An arc piece of length h strays at most |kappa| h^2 / 8 from its chord; at most a
+    // radian per piece keeps that formula's premise (the piece is a minor arc).
+    const int pieces =
+        std::max({1, static_cast<int>(std::ceil(s * std::sqrt(bend / (8.0 * sagitta_cap)))),
+                  static_cast<int>(std::ceil(s * bend))});
+    const double h = s / pieces;
+    const double slack = bend * h * h / 8.0 + kSampleSlack;
+    const double reach = arm.section(i).radius + contacts_.contact_tolerance + slack;
+    const double reach2 = reach * reach;
+    const double undecided2 = (slack + kClearance) * (slack + kClearance);
+    const double circle_reach = frame_.radius + reach;
+    const PlanarPose& base = tips[i];
+    Eigen::Vector2d chord = h * sinc(0.5 * kappa * h) * tangentAt(base.heading + 0.5 * kappa * h);
+    const double c = std::cos(kappa * h), sn = std::sin(kappa * h);
+    Eigen::Vector2d a = base.point;
+    for (int k = 0; k < pieces; ++k) {
+      const Eigen::Vector2d b = k + 1 == pieces ? tips[i + 1].point : Eigen::Vector2d(a + chord);
+      // Beyond the enclosing circle by more than the reach: no edge is near.
+      if (segmentPointDistance2(a, b, frame_.reference) <= circle_reach * circle_reach) {
+        const Eigen::Vector2d middle = 0.5 * (a + b);
+        const double half_length = 0.5 * (b - a).norm();
+        for (size_t e = 0; e < n; ++e) {
+          // Segments are within their half-lengths of their middles: one far from the
+          // other's middle is far from it.
+          const double apart = half_length + edge_half_lengths_[e] + reach;
+          if ((middle - edge_middles_[e]).squaredNorm() > apart * apart) continue;
+          const double d2 = segmentDistance2(a, b, vertices_[e], vertices_[(e + 1) % n]);
+          // On or almost on the outline (the normal there is a quotient of rounding
+          // errors), or crossing it: undecided.
+          if (d2 <= undecided2) return false;
+          if (d2 <= reach2) edge_near[e] = 1;
+        }
+      }
+      a = b;
+      chord = Eigen::Vector2d(c * chord.x() - sn * chord.y(), sn * chord.x() + c * chord.y());
+    }
+  }
+  std::vector<Eigen::Vector2d> arcs;
+  for (size_t e = 0; e < n; ++e) {
+    if (edge_near[e]) arcs.emplace_back(normals_[e], 0.0);
   }
   return widestGap(arcs) >= kPi - options_.enclosure_margin + kAngleSlack;
+}
+
+bool EnclosureBound::ruledOut(const Arm& arm, const Configuration& q) const {
+  if (!decidable_) return false;
+  std::vector<PlanarPose> tips(static_cast<size_t>(q.sections()) + 1);
+  planarTips(q, tips.data());
+  return circle_ ? circleRuledOut(arm, q, tips.data()) : polygonRuledOut(arm, q, tips.data());
 }
 
 bool enclosureRuledOut(const Arm& arm, const Configuration& q, const SceneObject& target,

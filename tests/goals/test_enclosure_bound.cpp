@@ -47,12 +47,23 @@ struct Tally {
   int cases = 0, enclosing = 0, open = 0, ruled_out = 0;
 };
 
+// The bound as the goal uses it, and a coarse one: arcs cut into chords that stray up to
+// 2 cm from them (20 times the default), so that a slack the bound forgot would show.
+EnclosureBoundOptions coarseBound() {
+  EnclosureBoundOptions o;
+  o.chord_sagitta = 2e-2;
+  o.coarse_step = 3e-2;
+  return o;
+}
+
 // The bound against the analysis at two samplings, for one configuration and target.
 void check(const Arm& arm, const Configuration& q, const SceneObject& target, Tally* tally) {
   const ObjectFrame frame = objectFrame(target);
   ContactOptions dense;
   dense.sample_spacing = 2.5e-4;
   const bool ruled = enclosureRuledOut(arm, q, target, frame, ContactOptions{});
+  const bool coarse_ruled =
+      enclosureRuledOut(arm, q, target, frame, ContactOptions{}, coarseBound());
   const GraspQuality coarse = evaluateContacts(graspContacts(arm, q, target, frame), 0.8, frame);
   const GraspQuality fine =
       evaluateContacts(graspContacts(arm, q, target, frame, dense), 0.8, frame);
@@ -65,6 +76,12 @@ void check(const Arm& arm, const Configuration& q, const SceneObject& target, Ta
                    << q.length.transpose());
     CHECK_FALSE(coarse.enclosure);
     CHECK_FALSE(coarse.force_closure);
+    CHECK_FALSE(fine.enclosure);
+  }
+  if (coarse_ruled) {
+    INFO("coarse bound; target " << target.id << " kappa " << q.kappa.transpose() << " length "
+                                 << q.length.transpose());
+    CHECK_FALSE(coarse.enclosure);
     CHECK_FALSE(fine.enclosure);
   }
 }
@@ -220,4 +237,55 @@ TEST_CASE("enclosure bound: wraps whose tube grazes each side at its threshold")
   CHECK(tally.enclosing > 300);
   CHECK(tally.open > 20);
   CHECK(tally.ruled_out > 0);
+}
+
+TEST_CASE("enclosure bound: random arms beside random polygons, bent either way") {
+  // Not grasps: any curvatures, so that outlines lie on the convex side of sections too,
+  // where an arc bulges away from its chord and a bound that forgot that slack would miss
+  // the sides it touches (the coarse bound's 2 cm chords make such a slip show).
+  const Arm arm = loadArm("octarm");
+  std::mt19937_64 rng(20261220);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Tally beside, through_or_round;  // the polygon off the backbone; the others
+  for (int t = 0; t < 12000; ++t) {
+    Configuration q(3);
+    for (int i = 0; i < 3; ++i) {
+      const SectionSpec& spec = arm.section(i);
+      q.kappa[i] = (2.0 * u(rng) - 1.0) * 14.0;
+      q.length[i] = spec.length.min + u(rng) * (spec.length.max - spec.length.min);
+    }
+    // A polygon a few centimetres off a backbone point of the second or third section, or
+    // (every third) a large one that the backbone runs through, or (every seventh) one
+    // round the arm's base, so that the backbone starts inside.
+    const std::vector<PlanarPose> backbone = planarBackboneAtSpacing(q, 0.01);
+    const size_t from = backbone.size() / 3;
+    const V x = t % 7 == 0
+                    ? V(0.0, 0.02)
+                    : backbone[from + static_cast<size_t>(
+                                          u(rng) * static_cast<double>(backbone.size() - from - 1))]
+                          .point;
+    const bool through = t % 3 == 0 || t % 7 == 0;
+    const double r = through ? 0.1 + 0.1 * u(rng) : 0.02 + 0.06 * u(rng);
+    const double away = through ? 0.3 * r * u(rng) : r + 0.02 + 0.04 * u(rng);
+    const double direction = 2.0 * kPi * u(rng);
+    const V c = x + away * V(std::cos(direction), std::sin(direction));
+    std::vector<V> outline;
+    const int n = 4 + static_cast<int>(u(rng) * 5.0);
+    for (int k = 0; k < n; ++k) {
+      const double a = 2.0 * kPi * (k + 0.3 * u(rng)) / n;
+      outline.push_back(c + r * (0.7 + 0.3 * u(rng)) * V(std::cos(a), std::sin(a)));
+    }
+    const SceneObject target = SceneObject::makePolygon("random", outline);
+    if (graspContacts(arm, q, target, objectFrame(target)).size() < 2) continue;
+    check(arm, q, target, through ? &through_or_round : &beside);
+  }
+  INFO("beside: cases " << beside.cases << ", enclosing " << beside.enclosing << ", open "
+                        << beside.open << ", ruled out " << beside.ruled_out);
+  INFO("through or round the base: cases " << through_or_round.cases << ", enclosing "
+                                           << through_or_round.enclosing << ", open "
+                                           << through_or_round.open);
+  CHECK(beside.enclosing > 500);
+  CHECK(through_or_round.enclosing > 500);
+  // Random arms often press into the outline, where the bound is undecided by design.
+  CHECK(beside.ruled_out > beside.open / 3);
 }

@@ -9,16 +9,23 @@
 /// - a direction between the inward normals of a vertex's two edges, when the vertex is
 ///   nearest (the tube rolling round it);
 /// - for a circle, the direction from the backbone point to the centre.
-/// The bound samples the backbone coarsely (at most `coarse_step` apart, so every
-/// backbone point is within half a step of a sample), collects the edges and circle
-/// directions within that half step more of a sample, and finds the widest gap their
+/// The bound collects the edges (circle directions) that the backbone may pass that near,
+/// with a slack that covers every backbone point, and finds the widest gap their
 /// directions leave on the circle of directions. The true normals lie inside the
 /// collected set or between the two collected normals of a vertex's edges (a vertex is
 /// never nearer than its edges), a stretch narrower than half a turn that cannot hold
 /// the widest gap; so the true normals' largest gap is at least as wide, and when it is at
-/// least pi - enclosure_margin no contact set can be enclosing. Undecided: a backbone
-/// that may run inside the outline or almost on it (the nearest edge is then free, or
-/// the normal a quotient of rounding errors), and an outline with a needle vertex (one
+/// least pi - enclosure_margin no contact set can be enclosing.
+///
+/// Polygons: each section is cut into chords from which its arc strays at most
+/// `chord_sagitta` (|kappa| h^2 / 8 for a piece of length h, so one chord for a straight
+/// section), and an edge is collected when a chord passes within the reach plus that
+/// sagitta of it: exact segment distances, a few per chord. Circles: the backbone is
+/// sampled at most `coarse_step` apart, each sample standing for the points within half a
+/// step of it. Undecided: a backbone that may run on or almost on the outline (the normal
+/// there is a quotient of rounding errors), that crosses it, or whose base lies inside
+/// (the nearest edge is then free: a connected backbone that starts outside gets inside
+/// only by crossing, which the chords show); and an outline with a needle vertex (one
 /// whose edges' normals are half a turn apart).
 #pragma once
 
@@ -26,11 +33,13 @@
 #include <vector>
 
 #include "cgrasp/goals/GraspContacts.h"
+#include "cgrasp/kinematics/PlanarKinematics.h"
 
 namespace cgrasp {
 
 struct EnclosureBoundOptions {
-  double coarse_step = 6e-3;       ///< m: largest backbone step between samples
+  double coarse_step = 6e-3;       ///< m: circle targets: largest backbone step between samples
+  double chord_sagitta = 1e-3;     ///< m: polygon targets: how far an arc may stray from its chord
   double enclosure_margin = 1e-6;  ///< rad: as ForceClosureOptions::enclosure_margin
 };
 
@@ -49,11 +58,13 @@ class EnclosureBound {
   bool ruledOut(const Arm& arm, const Configuration& q) const;
 
  private:
-  /// Marks what backbone points within `half_step` of `p` could touch (edges in
-  /// `edge_near`, circle directions in `arcs`); returns how much farther than that p
-  /// is from every feature (0 when some feature is near), or -1 when undecided.
-  double add(const Eigen::Vector2d& p, double half_step, double reach, std::vector<char>* edge_near,
-             std::vector<Eigen::Vector2d>* arcs) const;
+  /// Collects the directions to the centre that backbone points within `half_step` of
+  /// `p` could touch in `arcs`; returns how much farther than that p is from the circle
+  /// (0 when near), or -1 when undecided.
+  double addCircle(const Eigen::Vector2d& p, double half_step, double reach,
+                   std::vector<Eigen::Vector2d>* arcs) const;
+  bool circleRuledOut(const Arm& arm, const Configuration& q, const PlanarPose* tips) const;
+  bool polygonRuledOut(const Arm& arm, const Configuration& q, const PlanarPose* tips) const;
 
   ObjectFrame frame_;
   ContactOptions contacts_;
@@ -62,9 +73,9 @@ class EnclosureBound {
   bool decidable_ = false;  // false: fewer than three vertices, or a needle vertex
   Eigen::Vector2d center_ = Eigen::Vector2d::Zero();
   double radius_ = 0.0;
-  std::vector<Eigen::Vector2d> vertices_;  // counter-clockwise (SceneObject::outline)
-  std::vector<Eigen::Vector2d> edges_;     // vertex i to vertex i + 1
-  std::vector<double> inverse_squared_length_;
+  std::vector<Eigen::Vector2d> vertices_;      // counter-clockwise (SceneObject::outline)
+  std::vector<Eigen::Vector2d> edge_middles_;  // of vertex i to vertex i + 1
+  std::vector<double> edge_half_lengths_;
   std::vector<double> normals_;  // inward normal of edge i, as an angle in [0, 2 pi)
 };
 
