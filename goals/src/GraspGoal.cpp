@@ -28,7 +28,11 @@ struct GraspGoal::Slot {
   };
   std::size_t family = 0;
   std::vector<Draw> draws;
-  std::mt19937_64 rng;  // the replacement stream, positioned after the last draw
+  /// The replacement stream, positioned after the last draw. Seeded at the first
+  /// replacement draw: most slots never need one, and a generator is 2.5 KB of state that
+  /// seeding writes in full.
+  std::uint64_t seed = 0;
+  std::unique_ptr<std::mt19937_64> rng;
   ob::State* spread_state = nullptr;
   ob::State* member_state = nullptr;
   int status = -1;  // -1 not evaluated, 0 no member, 1 member
@@ -67,7 +71,7 @@ GraspGoal::GraspGoal(const ob::SpaceInformationPtr& si, const std::vector<GraspS
         draw.grasp = spread[j];
         draw.sampled = true;
         slot->draws.push_back(draw);
-        slot->rng.seed((seed ^ 0x9e3779b97f4a7c15ULL) + 0x632be59bd9b4e019ULL * j);
+        slot->seed = (seed ^ 0x9e3779b97f4a7c15ULL) + 0x632be59bd9b4e019ULL * j;
         slot->spread_state = si->allocState();
         space_->setConfiguration(slot->spread_state, spread[j].q);
         slot->member_state = si->allocState();
@@ -109,7 +113,8 @@ bool GraspGoal::resolveLocked(std::size_t i) const {
   for (size_t d = 0; d < tries; ++d) {
     if (d == slot.draws.size()) {
       Slot::Draw draw;
-      draw.sampled = family.sample(slot.rng, &draw.grasp);
+      if (!slot.rng) slot.rng = std::make_unique<std::mt19937_64>(slot.seed);
+      draw.sampled = family.sample(*slot.rng, &draw.grasp);
       slot.draws.push_back(draw);
     }
     Slot::Draw& draw = slot.draws[d];
