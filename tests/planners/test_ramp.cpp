@@ -51,6 +51,13 @@ Problem makeProblem() {
   return p;
 }
 
+// RAMP ends on generation counts (a feasible member kept for improvement_generations, or the
+// objective met), and the OMPL seed is fixed (test_seed.cpp), so each test's outcome does not
+// depend on the clock. The time limit only ends a run that has failed, so it is generous:
+// one re-solve here needs about 9,000 generations, 4 s under ASan, and on a loaded CI host
+// it once ran out of a 30 s limit.
+constexpr double kGenerous = 120.0;
+
 bool denselyValid(const og::PathGeometric& path, const ob::SpaceInformationPtr& si) {
   og::PathGeometric copy(path);
   copy.interpolate(2000);
@@ -65,7 +72,7 @@ TEST_CASE("RAMP reaches the goal directly in free space") {
   Problem p = makeProblem();
   p.wall->kappa_low = 10.0;  // no wall
   p.wall->kappa_high = 11.0;
-  REQUIRE(p.ss->solve(2.0) == ob::PlannerStatus::EXACT_SOLUTION);
+  REQUIRE(p.ss->solve(kGenerous) == ob::PlannerStatus::EXACT_SOLUTION);
   // The straight seed is valid, so the answer is start -> goal with nothing between.
   const og::PathGeometric& path = p.ss->getSolutionPath();
   CHECK(path.getStateCount() == 2);
@@ -76,7 +83,7 @@ TEST_CASE("RAMP reaches the goal directly in free space") {
 
 TEST_CASE("RAMP detours around a wall that blocks the straight motion") {
   Problem p = makeProblem();
-  REQUIRE(p.ss->solve(30.0) == ob::PlannerStatus::EXACT_SOLUTION);
+  REQUIRE(p.ss->solve(kGenerous) == ob::PlannerStatus::EXACT_SOLUTION);
   const og::PathGeometric& path = p.ss->getSolutionPath();
   CHECK(path.getStateCount() >= 3);  // the straight motion is blocked
   CHECK(denselyValid(path, p.ss->getSpaceInformation()));
@@ -87,7 +94,7 @@ TEST_CASE("RAMP detours around a wall that blocks the straight motion") {
 TEST_CASE("RAMP adapts when the obstacle moves between planning cycles") {
   Problem p = makeProblem();
   auto planner = std::dynamic_pointer_cast<RAMP>(p.ss->getPlanner());
-  REQUIRE(p.ss->solve(30.0) == ob::PlannerStatus::EXACT_SOLUTION);
+  REQUIRE(p.ss->solve(kGenerous) == ob::PlannerStatus::EXACT_SOLUTION);
   const auto generations_first = planner->generations();
   // The wall moves and widens, and its corridor flips to the other side: the old path,
   // which passed with section 3 curled (kappa3 > 6), now collides.
@@ -98,7 +105,7 @@ TEST_CASE("RAMP adapts when the obstacle moves between planning cycles") {
   CHECK_FALSE(denselyValid(p.ss->getSolutionPath(), p.ss->getSpaceInformation()));
   p.ss->getProblemDefinition()->clearSolutionPaths();
   // Same planner, no clear(): the population carries over and is re-evaluated.
-  const ob::PlannerStatus status = p.ss->getPlanner()->solve(30.0);
+  const ob::PlannerStatus status = p.ss->getPlanner()->solve(kGenerous);
   REQUIRE(status == ob::PlannerStatus::EXACT_SOLUTION);
   const auto path = p.ss->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
   CHECK(denselyValid(*path, p.ss->getSpaceInformation()));
@@ -109,13 +116,13 @@ TEST_CASE("RAMP adapts when the obstacle moves between planning cycles") {
 
 TEST_CASE("RAMP re-anchors its population at a new start state") {
   Problem p = makeProblem();
-  REQUIRE(p.ss->solve(30.0) == ob::PlannerStatus::EXACT_SOLUTION);
+  REQUIRE(p.ss->solve(kGenerous) == ob::PlannerStatus::EXACT_SOLUTION);
   ob::ScopedState<> next(p.space);
   p.space->setConfiguration(next.get(), Configuration{{-1.0, 3.5, 7.0}, {0.32, 0.31, 0.41}});
   p.ss->getProblemDefinition()->clearStartStates();
   p.ss->getProblemDefinition()->addStartState(next);
   p.ss->getProblemDefinition()->clearSolutionPaths();
-  REQUIRE(p.ss->getPlanner()->solve(30.0) == ob::PlannerStatus::EXACT_SOLUTION);
+  REQUIRE(p.ss->getPlanner()->solve(kGenerous) == ob::PlannerStatus::EXACT_SOLUTION);
   const auto path = p.ss->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
   CHECK(p.space->distance(path->getState(0), next.get()) == 0.0);
   CHECK(denselyValid(*path, p.ss->getSpaceInformation()));
