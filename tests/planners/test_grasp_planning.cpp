@@ -184,14 +184,16 @@ objects:
 
 TEST_CASE("RAMP plans to a grasp in the paper's operations and lightly cluttered scenes") {
   // Operations 2 and 3 need section 3 tucked past the can: RAMP's wrap seeds give it
-  // that (without them it solved 32 % and 38 % of runs within 1 s); 0.2 s is ample.
+  // that (without them it solved 32 % and 38 % of runs within 1 s). RAMP stops on
+  // generation counts, so the limit only ends a failed run: generous for loaded sanitizer
+  // builds (a successful run takes milliseconds).
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   for (const char* name : {"op2_avoid_two.yaml", "op3_grasp_avoid.yaml"}) {
     const Scene scene = loadScene(kScenes + name);
     GraspProblem problem(scene);
     for (int run = 0; run < 5; ++run) {
       INFO(name << " run " << run);
-      checkResult(scene, planWith(problem, "RAMP", 0.2));
+      checkResult(scene, planWith(problem, "RAMP", 20.0));
     }
   }
   std::vector<Scene> scenes{loadScene(kScenes + "op1_grasp_lift.yaml")};
