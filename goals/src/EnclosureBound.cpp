@@ -44,15 +44,6 @@ double widestGap(std::vector<Eigen::Vector2d>& arcs) {
   return std::max(gap, arcs.front().x() + kTwoPi - covered);
 }
 
-/// Squared distance from p to the segment [a, b].
-double segmentPointDistance2(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                             const Eigen::Vector2d& p) {
-  const Eigen::Vector2d ab = b - a;
-  const double length2 = ab.squaredNorm();
-  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (p - a - t * ab).squaredNorm();
-}
-
 /// Squared distance between the segments [a, b] and [c, d]: 0 where they cross, else the
 /// nearest of an end to the other segment.
 double segmentDistance2(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
@@ -62,8 +53,8 @@ double segmentDistance2(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
   if (((abc > 0.0 && abd < 0.0) || (abc < 0.0 && abd > 0.0)) &&
       ((cda > 0.0 && cdb < 0.0) || (cda < 0.0 && cdb > 0.0)))
     return 0.0;
-  return std::min({segmentPointDistance2(a, b, c), segmentPointDistance2(a, b, d),
-                   segmentPointDistance2(c, d, a), segmentPointDistance2(c, d, b)});
+  return std::min({squaredSegmentDistance(c, a, b), squaredSegmentDistance(d, a, b),
+                   squaredSegmentDistance(a, c, d), squaredSegmentDistance(b, c, d)});
 }
 
 }  // namespace
@@ -182,7 +173,7 @@ bool EnclosureBound::polygonRuledOut(const Arm& arm, const Configuration& q,
     for (int k = 0; k < pieces; ++k) {
       const Eigen::Vector2d b = k + 1 == pieces ? tips[i + 1].point : Eigen::Vector2d(a + chord);
       // Beyond the enclosing circle by more than the reach: no edge is near.
-      if (segmentPointDistance2(a, b, frame_.reference) <= circle_reach * circle_reach) {
+      if (squaredSegmentDistance(frame_.reference, a, b) <= circle_reach * circle_reach) {
         const Eigen::Vector2d middle = 0.5 * (a + b);
         const double half_length = 0.5 * (b - a).norm();
         for (size_t e = 0; e < n; ++e) {

@@ -79,10 +79,7 @@ std::vector<Eigen::Vector2d> simplifyConvexPolygon(const std::vector<Eigen::Vect
 
 double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                             const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
+  return std::sqrt(squaredSegmentDistance(p, a, b));
 }
 
 double hausdorffDistance(const std::vector<Eigen::Vector2d>& a,

@@ -33,9 +33,10 @@
 #include <vector>
 
 #include "cgrasp/goals/GraspContacts.h"
-#include "cgrasp/kinematics/PlanarKinematics.h"
 
 namespace cgrasp {
+
+struct PlanarPose;
 
 struct EnclosureBoundOptions {
   double coarse_step = 6e-3;       ///< m: circle targets: largest backbone step between samples

@@ -1,10 +1,12 @@
 /// \file PlanarPrimitives.h
 /// The few 2-D primitives of the table plane (x, z) that every module uses: cross
-/// products, the perpendicular, and the signed area and area centroid of a polygon. One home, so
+/// products, the perpendicular, the distance to a segment, and the signed area and area
+/// centroid of a polygon. One home, so
 /// that an orientation convention is written once.
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <vector>
 
 namespace cgrasp {
@@ -22,6 +24,15 @@ inline double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Ei
 /// v turned a quarter counter-clockwise: (-v.y, v.x).
 inline Eigen::Vector2d perp(const Eigen::Vector2d& v) {
   return {-v.y(), v.x()};
+}
+
+/// Squared distance from p to the closed segment [a, b] (the point a when b == a).
+inline double squaredSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                                     const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).squaredNorm();
 }
 
 /// Signed area of a polygon (shoelace): positive when its vertices run counter-clockwise.
