@@ -51,8 +51,12 @@ std::string servoActuator(const std::string& joint, double kp, double tau, doubl
 void objectXml(std::ostringstream& body, std::ostringstream& assets, const SceneObject& o,
                size_t index, const PhysicsOptions& options) {
   const std::string name = objectName(index);
+  // condim 4 adds torsional friction (the 5 mm below: the radius of a soft tube's contact
+  // patch). With point contacts only, a wrap that touches a polygon at a few vertices let
+  // it pivot about a horizontal axis through them and tip out during the lift
+  // (docs/PHYSICS.md).
   const std::string contact =
-      "\" contype=\"1\" conaffinity=\"3\" condim=\"3\" priority=\"1\" solref=\"" +
+      "\" contype=\"1\" conaffinity=\"3\" condim=\"4\" priority=\"1\" solref=\"" +
       std::to_string(options.contact_time_constant) + " 1\"";
   std::ostringstream friction;
   friction << " friction=\"" << o.friction << " 0.005 0.0001\"";

@@ -105,6 +105,30 @@ TEST_CASE("the wrap holds only when the wait closes it: no grip, no lift") {
   REQUIRE(closed.max_grip_force > r.max_grip_force);
 }
 
+TEST_CASE("a wrap that holds a polygon at two vertices lifts it without tipping it") {
+  // A generated scene's pentagon and its force-closure wrap. With point contacts the box
+  // pivoted about a horizontal axis through its contacts: one side rose with the arm, the
+  // other stayed on the table (rise 33 mm of 50, tilt 21 degrees). The soft tube's contact
+  // patch resists that turn (torsional friction, docs/PHYSICS.md).
+  const Scene scene = parseScene(R"(arm: octarm
+start: {kappa: [-0.1089215732, 3.696219899, -1.030640644], length: [0.3907863396, 0.312093199, 0.369392916]}
+wrap: 0.5
+squeeze: 0
+target: target
+objects:
+  - {id: target, polygon: [[-0.373798267, 0.3097031923], [-0.4227003287, 0.3975023945], [-0.5460690104, 0.3731806262], [-0.5458585302, 0.2416046794], [-0.4625728645, 0.1914006912]]}
+)",
+                                 "two_vertex_wrap.yaml", kScenes);
+  GraspProblem problem(scene);
+  const PlanResult plan = planGrasp(problem, PlanRequest{});
+  REQUIRE(plan.status == PlanStatus::Exact);
+  REQUIRE(plan.force_closure);
+  const SimulationResult r = simulateGrasp(scene, plan.path);
+  INFO("rise " << r.rise << " slip " << r.slip << " tilt " << r.tilt);
+  REQUIRE(r.lifted);
+  REQUIRE(r.tilt < 5.0 * 3.14159265358979323846 / 180.0);
+}
+
 TEST_CASE("a trajectory timed by the caller is the one simulated") {
   // Twice as slow a ramp: the run is longer by exactly the trajectory's extra duration.
   const Trajectory slow = TimeParameterizer(op1().scene.arm, 2.0).parameterize(op1().path, 0.01);

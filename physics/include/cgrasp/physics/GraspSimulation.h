@@ -28,7 +28,9 @@ struct SimulationOptions {
   /// pressure a pneumatic wrap keeps up, which makes the grip. 0 holds the planned grasp.
   double grip = 0.01;
   /// N: the wrap stops closing once it presses the target this hard (the pressure limit
-  /// of a pneumatic section); it closes over the first half of the wait.
+  /// of a pneumatic section); it closes over the first half of the wait. The force can
+  /// still exceed this: the servos catch up with the closure already commanded, and a
+  /// planned squeeze presses before any closing (docs/PHYSICS.md).
   double grip_force_limit = 30.0;
   double period = 0.01;         ///< s between setpoints (as `execute`)
   double ramp = 0.5;            ///< s to reach a rate limit (as `execute`)
