@@ -60,7 +60,7 @@ int runExecute(const ExecuteOptions& o) {
   if (path.empty()) throw InputError(o.path + ": the path has no configurations");
   std::optional<UdpEndpoint> endpoint;
   if (!o.udp.empty()) endpoint = parseUdpEndpoint(o.udp, "--udp");
-  const TimeParameterizer timer(scene.arm, o.ramp);
+  const TimeParameterizer timer(scene.arm, o.ramp, o.follower.tracking_limit);
   const Trajectory trajectory = timer.parameterize(path, o.period);
   try {
     checkTrajectory(scene.arm, path, trajectory);

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "cgrasp/common/InputError.h"
+#include "cgrasp/kinematics/SpatialKinematics.h"
 
 namespace cgrasp {
 
@@ -20,13 +22,43 @@ std::vector<SectionRateLimits> limitsFromArm(const Arm& arm, double ramp_time) {
   }
   return out;
 }
+
+// m/s: half the tracking limit per the slowest section's lag, so that a tip commanded this
+// fast trails by half the limit; infinite for an arm without lag.
+double tipSpeedFor(const Arm& arm, double tracking_limit) {
+  if (!(tracking_limit > 0.0)) {
+    std::ostringstream what;
+    what << "tracking limit must be a positive distance in m, not " << tracking_limit;
+    throw InputError(what.str());
+  }
+  double lag = 0.0;
+  for (const SectionSpec& s : arm.sections()) lag = std::max(lag, s.time_constant + s.dead_time);
+  return lag > 0.0 ? 0.5 * tracking_limit / lag : std::numeric_limits<double>::infinity();
+}
+
+// Largest speed of a section tip per unit of progress along a -> b: the chords between
+// 33 points, which the tips' smooth paths exceed by a fraction of a per cent.
+double tipTravelRate(const Configuration& a, const Configuration& b) {
+  constexpr int kSteps = 32;
+  std::vector<Eigen::Isometry3d> previous = spatialTips(a);
+  double worst = 0.0;
+  for (int k = 1; k <= kSteps; ++k) {
+    const std::vector<Eigen::Isometry3d> tips =
+        spatialTips(interpolate(a, b, static_cast<double>(k) / kSteps));
+    for (size_t i = 1; i < tips.size(); ++i)
+      worst = std::max(worst, (tips[i].translation() - previous[i].translation()).norm());
+    previous = tips;
+  }
+  return worst * kSteps;
+}
 }  // namespace
 
-TimeParameterizer::TimeParameterizer(const Arm& arm, double ramp_time)
-    : TimeParameterizer(arm, limitsFromArm(arm, ramp_time)) {}
+TimeParameterizer::TimeParameterizer(const Arm& arm, double ramp_time, double tracking_limit)
+    : TimeParameterizer(arm, limitsFromArm(arm, ramp_time), tracking_limit) {}
 
-TimeParameterizer::TimeParameterizer(const Arm& arm, std::vector<SectionRateLimits> limits)
-    : arm_(arm), limits_(std::move(limits)) {
+TimeParameterizer::TimeParameterizer(const Arm& arm, std::vector<SectionRateLimits> limits,
+                                     double tracking_limit)
+    : arm_(arm), limits_(std::move(limits)), tip_speed_(tipSpeedFor(arm, tracking_limit)) {
   if (static_cast<int>(limits_.size()) != arm_.sectionCount()) {
     throw InputError("rate limits: expected one entry per section");
   }
@@ -59,6 +91,10 @@ TimeParameterizer::Profile TimeParameterizer::profile(const Configuration& a,
     tighten(std::remainder(b.phi[i] - a.phi[i], 2.0 * M_PI), l.phi_rate, l.phi_acceleration);
   }
   if (!std::isfinite(velocity)) return {0.0, 0.0, 0.0};  // no motion
+  if (std::isfinite(tip_speed_)) {
+    const double travel = tipTravelRate(a, b);
+    if (travel > 0.0) velocity = std::min(velocity, tip_speed_ / travel);
+  }
   // Rest to rest over unit distance: a triangle if the rate limit is never reached.
   if (velocity * velocity / acceleration >= 1.0) {
     const double peak = std::sqrt(acceleration);

@@ -104,7 +104,8 @@ SimulationResult simulateGrasp(const Scene& scene, const std::vector<Configurati
   validateSimulationOptions(options);
   if (path.empty()) throw InputError("path: no configurations");
   const Trajectory trajectory =
-      TimeParameterizer(scene.arm, options.ramp).parameterize(path, options.period);
+      TimeParameterizer(scene.arm, options.ramp, options.follower.tracking_limit)
+          .parameterize(path, options.period);
   return simulateGrasp(scene, path, trajectory, options);
 }
 

@@ -1,9 +1,14 @@
 #include <catch2/catch.hpp>
 
+#include <limits>
 #include "cgrasp/common/InputError.h"
+
+#include "cgrasp/hw/SimulatedArm.h"
 #include "cgrasp/hw/TimeParameterization.h"
 #include "cgrasp/hw/TrajectoryCheck.h"
+#include "cgrasp/hw/TrajectoryFollower.h"
 #include "cgrasp/kinematics/ArmFile.h"
+#include "cgrasp/kinematics/SpatialKinematics.h"
 
 using namespace cgrasp;
 
@@ -94,4 +99,54 @@ TEST_CASE("the pre-send check names the waypoint or setpoint and the variable") 
   const Trajectory rushed = TimeParameterizer(Arm("fast", fast)).parameterize(kPath, 0.01);
   CHECK_THROWS_WITH(checkTrajectory(arm, kPath, rushed),
                     Catch::Contains("setpoint") && Catch::Contains("kappa["));
+}
+
+namespace {
+// A planned grasp of a generated scene: section 1 sweeps 2.5 1/m at its rate limit, which
+// moves a tip up to 0.29 m/s.
+const std::vector<Configuration> kSweep = {{{-1.866, 3.481, -2.328}, {0.411, 0.301, 0.491}},
+                                           {{0.683, 3.345, 5.7}, {0.349, 0.434, 0.409}}};
+
+double fastestTip(const Trajectory& t) {
+  double fastest = 0.0;
+  for (size_t k = 1; k < t.points.size(); ++k) {
+    const double dt = t.points[k].time - t.points[k - 1].time;
+    if (!(dt > 0.0)) continue;
+    const auto a = spatialTips(t.points[k - 1].q);
+    const auto b = spatialTips(t.points[k].q);
+    for (size_t i = 1; i < a.size(); ++i)
+      fastest = std::max(fastest, (b[i].translation() - a[i].translation()).norm() / dt);
+  }
+  return fastest;
+}
+}  // namespace
+
+TEST_CASE("the section tips move slowly enough for a lagging arm to stay within tracking") {
+  const Arm arm = loadArm("octarm");
+  const TimeParameterizer timer(arm, 0.5);
+  // Half the 5 cm limit per the sections' lag (time constant 0.2 s, no dead time).
+  CHECK(timer.tipSpeedLimit() == Approx(0.5 * 0.05 / 0.2));
+  for (const auto& path : {kPath, kSweep}) {
+    CHECK(fastestTip(timer.parameterize(path, 0.01)) <= timer.tipSpeedLimit() * 1.01);
+  }
+  // Timed by the rates alone, the sweep leaves the simulated arm more than 5 cm behind for
+  // half a second, and the follower stops it; bounded, the arm trails by half the limit.
+  const TimeParameterizer rates(arm, 0.5, std::numeric_limits<double>::infinity());
+  auto follow = [&](const Trajectory& t) {
+    SimulatedArm sim(arm, kSweep.front());
+    SimulatedClock clock;
+    return TrajectoryFollower(sim, clock).follow(t);
+  };
+  const FollowReport rushed = follow(rates.parameterize(kSweep, 0.01));
+  CHECK(rushed.outcome == FollowOutcome::kTrackingError);
+  const FollowReport bounded = follow(timer.parameterize(kSweep, 0.01));
+  CHECK(bounded.reached());
+  CHECK(bounded.max_tracking_error < 0.6 * kDefaultTrackingLimit);
+  // A dead time adds to the lag: the bound halves when it doubles the lag.
+  std::vector<SectionSpec> late = arm.sections();
+  late[1].dead_time = 0.2;
+  CHECK(TimeParameterizer(Arm("late", late)).tipSpeedLimit() ==
+        Approx(0.5 * timer.tipSpeedLimit()));
+  CHECK_THROWS_AS(TimeParameterizer(arm, 0.5, 0.0), InputError);
+  CHECK_THROWS_AS(TimeParameterizer(arm, 0.5, std::nan("")), InputError);
 }

@@ -7,6 +7,14 @@
 /// rate or acceleration limit. Stopping at each waypoint keeps the executed shape on the
 /// planned (certified) interpolation; blending corners would leave it. The paper's arm
 /// runs open loop and slowly for the same reason (Sec. VI).
+///
+/// The profile's cruise is also slow enough for the arm to track: a pneumatic section
+/// trails its setpoint by its time constant plus its dead time (ArmDynamics.h), so a
+/// section tip commanded at speed v is about v (tau + dead time) behind. The commanded
+/// section tips move at most half the follower's tracking limit per (tau + dead time),
+/// the largest of the sections'. The rates alone allowed a sweep of section 1 that
+/// moved a tip 0.29 m/s and left the simulated arm 5.5 cm behind, and the follower's
+/// watchdog stopped the run.
 #pragma once
 
 #include <vector>
@@ -37,13 +45,20 @@ struct Trajectory {
   double duration() const { return waypoint_times.empty() ? 0.0 : waypoint_times.back(); }
 };
 
+/// m: the follower's default tracking limit (FollowerOptions::tracking_limit).
+constexpr double kDefaultTrackingLimit = 0.05;
+
 class TimeParameterizer {
  public:
   /// Limits from the arm file's rate keys; accelerations default to reaching the rate
-  /// limit in `ramp_time` seconds (arm files without rate keys get their defaults).
-  explicit TimeParameterizer(const Arm& arm, double ramp_time = 0.5);
+  /// limit in `ramp_time` seconds (arm files without rate keys get their defaults). The
+  /// section tips' speed is bounded for the follower's `tracking_limit` (see the file
+  /// comment; infinity: rates only).
+  explicit TimeParameterizer(const Arm& arm, double ramp_time = 0.5,
+                             double tracking_limit = kDefaultTrackingLimit);
   /// Explicit limits, one entry per section.
-  TimeParameterizer(const Arm& arm, std::vector<SectionRateLimits> limits);
+  TimeParameterizer(const Arm& arm, std::vector<SectionRateLimits> limits,
+                    double tracking_limit = kDefaultTrackingLimit);
 
   /// Times `path` (at least one configuration) and samples it every `period` seconds.
   Trajectory parameterize(const std::vector<Configuration>& path, double period) const;
@@ -52,6 +67,8 @@ class TimeParameterizer {
   double segmentDuration(const Configuration& a, const Configuration& b) const;
 
   const std::vector<SectionRateLimits>& limits() const { return limits_; }
+  /// m/s: the largest speed of a commanded section tip (infinite when the arm has no lag).
+  double tipSpeedLimit() const { return tip_speed_; }
 
  private:
   /// Normalised progress u(t) in [0, 1] and du/dt along one segment of duration `total`.
@@ -62,6 +79,7 @@ class TimeParameterizer {
 
   Arm arm_;
   std::vector<SectionRateLimits> limits_;
+  double tip_speed_;
 };
 
 }  // namespace cgrasp

@@ -68,13 +68,13 @@ using FollowMonitor =
 
 /// The host watchdog's limits; the defaults are §8's.
 struct FollowerOptions {
-  double tracking_limit = 0.05;    ///< m between commanded and measured section tips
-  double tracking_duration = 0.5;  ///< s above the limit before an abort
-  double silence_timeout = 0.1;    ///< s without a valid STATE
-  double connect_timeout = 1.0;    ///< s to wait for the first STATE after the first STOP
-  double settle_timeout = 5.0;     ///< s after the last setpoint to reach the final waypoint
-  bool record = false;             ///< keep every measured state in the report
-  FollowMonitor monitor;           ///< empty: never halt
+  double tracking_limit = kDefaultTrackingLimit;  ///< m between commanded and measured section tips
+  double tracking_duration = 0.5;                 ///< s above the limit before an abort
+  double silence_timeout = 0.1;                   ///< s without a valid STATE
+  double connect_timeout = 1.0;  ///< s to wait for the first STATE after the first STOP
+  double settle_timeout = 5.0;   ///< s after the last setpoint to reach the final waypoint
+  bool record = false;           ///< keep every measured state in the report
+  FollowMonitor monitor;         ///< empty: never halt
 };
 
 /// Why a run ended.
