@@ -4,9 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "cgrasp/common/InputError.h"
-#include "cgrasp/kinematics/SpatialKinematics.h"
+#include "cgrasp/hw/TrajectoryFollower.h"
 
 namespace cgrasp {
 
@@ -36,18 +37,17 @@ double tipSpeedFor(const Arm& arm, double tracking_limit) {
   return lag > 0.0 ? 0.5 * tracking_limit / lag : std::numeric_limits<double>::infinity();
 }
 
-// Largest speed of a section tip per unit of progress along a -> b: the chords between
-// 33 points, which the tips' smooth paths exceed by a fraction of a per cent.
+// Largest speed of a section tip per unit of progress along a -> b, in the follower's own
+// measure (sectionTipDistance): the chords between 33 points, which the tips' smooth paths
+// exceed by a fraction of a per cent.
 double tipTravelRate(const Configuration& a, const Configuration& b) {
   constexpr int kSteps = 32;
-  std::vector<Eigen::Isometry3d> previous = spatialTips(a);
+  Configuration previous = a;
   double worst = 0.0;
   for (int k = 1; k <= kSteps; ++k) {
-    const std::vector<Eigen::Isometry3d> tips =
-        spatialTips(interpolate(a, b, static_cast<double>(k) / kSteps));
-    for (size_t i = 1; i < tips.size(); ++i)
-      worst = std::max(worst, (tips[i].translation() - previous[i].translation()).norm());
-    previous = tips;
+    Configuration next = interpolate(a, b, static_cast<double>(k) / kSteps);
+    worst = std::max(worst, sectionTipDistance(previous, next));
+    previous = std::move(next);
   }
   return worst * kSteps;
 }

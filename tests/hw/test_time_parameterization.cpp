@@ -8,7 +8,6 @@
 #include "cgrasp/hw/TrajectoryCheck.h"
 #include "cgrasp/hw/TrajectoryFollower.h"
 #include "cgrasp/kinematics/ArmFile.h"
-#include "cgrasp/kinematics/SpatialKinematics.h"
 
 using namespace cgrasp;
 
@@ -112,10 +111,7 @@ double fastestTip(const Trajectory& t) {
   for (size_t k = 1; k < t.points.size(); ++k) {
     const double dt = t.points[k].time - t.points[k - 1].time;
     if (!(dt > 0.0)) continue;
-    const auto a = spatialTips(t.points[k - 1].q);
-    const auto b = spatialTips(t.points[k].q);
-    for (size_t i = 1; i < a.size(); ++i)
-      fastest = std::max(fastest, (b[i].translation() - a[i].translation()).norm() / dt);
+    fastest = std::max(fastest, sectionTipDistance(t.points[k - 1].q, t.points[k].q) / dt);
   }
   return fastest;
 }

@@ -1,8 +1,7 @@
 /// \file PlanarPrimitives.h
 /// The few 2-D primitives of the table plane (x, z) that every module uses: cross
 /// products, the perpendicular, the distance to a segment, and the signed area and area
-/// centroid of a polygon. One home, so
-/// that an orientation convention is written once.
+/// centroid of a polygon. One home, so that an orientation convention is written once.
 #pragma once
 
 #include <Eigen/Core>
