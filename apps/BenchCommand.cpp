@@ -74,12 +74,15 @@ void addBenchCommand(CLI::App& app, int* result) {
                   "name=value for every planner that has it, or Planner.name=value");
   cmd->add_option("--runs", o->runs, "Runs per planner and scene")->capture_default_str();
   cmd->add_option("--time", o->time, "Time limit per run, seconds")->capture_default_str();
-  cmd->add_option("--memory", o->memory, "Memory limit per run, MB")->capture_default_str();
+  cmd->add_option("--memory", o->memory, "Memory limit per run, MB")
+      ->check(CLI::Range(1.0, 1e6))
+      ->capture_default_str();
   cmd->add_option("--shard", o->shard, "Slice I/N of the runs (merge logs afterwards)")
       ->capture_default_str();
   cmd->add_option("--checker", o->checker, "Collision checker: exact or fcl")
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "OMPL's global random seed");
+  cmd->add_option("--seed", o->seed, "OMPL's global random seed")
+      ->check(CLI::Range(1LL, 4294967295LL));
   cmd->add_option("--log", o->log, "Log file (one scene) or folder (several)")->required();
   cmd->add_flag("--progress", o->progress, "Show OMPL's progress bar");
   cmd->add_flag("--json", o->json, "Print JSON");

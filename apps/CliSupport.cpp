@@ -1,6 +1,7 @@
 #include "CliSupport.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -16,6 +17,17 @@ void bind(CLI::App* command, int* result, CommandBody body) {
 
 void printJson(const nlohmann::json& j, bool pretty) {
   std::cout << (pretty ? j.dump(2) : j.dump()) << '\n';
+}
+
+CLI::Validator seedValidator() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.size() <= 20 &&
+                            std::all_of(text.begin(), text.end(),
+                                        [](unsigned char c) { return std::isdigit(c) != 0; });
+        return digits ? std::string() : "expected a non-negative integer, got " + text;
+      },
+      "UINT");
 }
 
 void requireFinite(const std::vector<double>& values, const std::string& option) {

@@ -26,6 +26,10 @@ void bind(CLI::App* command, int* result, CommandBody body);
 /// Prints JSON (indented when `pretty`) on stdout.
 void printJson(const nlohmann::json& j, bool pretty = false);
 
+/// A CLI11 check for a seed (an unsigned integer): names the option and the value, where
+/// CLI11 would wrap "-1" round to 2^64 - 1.
+CLI::Validator seedValidator();
+
 /// Requires every value to be finite; names the option and index on failure.
 void requireFinite(const std::vector<double>& values, const std::string& option);
 

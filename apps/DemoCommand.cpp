@@ -155,7 +155,9 @@ void addDemoCommand(CLI::App& app, int* result) {
       ->capture_default_str();
   demo->add_option("--udp", o->udp, "Drive the arm whose controller listens at HOST:PORT (§8)");
   demo->add_flag("--sim", o->sim, "Drive the simulated arm, not physics (no lift)");
-  demo->add_option("--seed", o->seed, "Random seed")->capture_default_str();
+  demo->add_option("--seed", o->seed, "Random seed")
+      ->capture_default_str()
+      ->check(CLI::Range(1LL, 4294967295LL));
   demo->add_flag("--json", o->json, "Print JSON");
   bind(demo, result, [o]() { return runDemo(*o); });
 }

@@ -260,7 +260,7 @@ void addDetectCommand(CLI::App& app, int* result) {
       ->capture_default_str();
   cmd->add_option("--roi", o->roi, "Region of interest on the table: XMIN XMAX ZMIN ZMAX")
       ->expected(4);
-  cmd->add_option("--seed", o->seed, "RANSAC seed")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "RANSAC seed")->capture_default_str()->check(seedValidator());
   cmd->add_flag("--json", o->json, "Print JSON");
   auto* scene_out =
       cmd->add_option("--scene-out", o->scene_out, "Write a planning scene with the objects");

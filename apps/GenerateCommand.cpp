@@ -90,7 +90,8 @@ void addGenerateCommand(CLI::App& app, int* result) {
   cmd->add_option("--arm", o->arm, "Built-in arm name or arm file")->capture_default_str();
   cmd->add_option("--count", o->count, "Number of scenes")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed: scene k depends only on (seed, k)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(seedValidator());
   cmd->add_option("--obstacles", o->obstacles, "Obstacles per scene, N or MIN-MAX")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Output folder")->required();

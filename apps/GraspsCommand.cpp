@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
+#include <sstream>
 
 #include "ArmDrawing.h"
 #include "CliSupport.h"
@@ -11,10 +13,14 @@
 #include "cgrasp/goals/GraspCases.h"
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/PlanarKinematics.h"
+#include "cgrasp/validity/Scene.h"
 
 namespace cgrasp::cli {
 
 namespace {
+constexpr int kMaxPerCase = 1000;
+constexpr int kMaxGrid = 64;
+
 struct GraspsOptions {
   std::string arm = "octarm";
   std::vector<double> circles;  // 3 values per --circle
@@ -187,11 +193,28 @@ int runGrasps(const GraspsOptions& o) {
     throw InputError("grasps: give one or two --circle X Z R, or --polygon x1 z1 x2 z2 ...");
   }
   if (o.circles.size() > 6) throw InputError("--circle: at most two circles (cir1 then cir2)");
-  if (o.per_case < 1) throw InputError("--per-case: must be at least 1");
+  if (o.circles.size() % 3 != 0) {
+    throw InputError("--circle: expected X Z R for each circle, got " +
+                     std::to_string(o.circles.size()) + " values");
+  }
+  // Bounded so that a typo cannot ask for billions of configurations or cells.
+  if (o.per_case < 1 || o.per_case > kMaxPerCase) {
+    throw InputError("--per-case: must be in [1, " + std::to_string(kMaxPerCase) + "], got " +
+                     std::to_string(o.per_case));
+  }
   requireFinite({o.friction, o.squeeze}, "--friction/--squeeze");
   if (o.friction < 0.0) throw InputError("--friction: must be >= 0");
   if (o.squeeze < 0.0) throw InputError("--squeeze: must be >= 0");
   const Arm arm = loadArm(o.arm);
+  double min_radius = std::numeric_limits<double>::infinity();
+  for (const auto& section : arm.sections()) min_radius = std::min(min_radius, section.radius);
+  if (o.squeeze > 0.0 && o.squeeze >= min_radius) {
+    // The scene file's rule (validateScene): deeper, the backbone itself enters the object.
+    std::ostringstream message;
+    message << "--squeeze: must be less than the smallest tube radius " << min_radius << " m, got "
+            << o.squeeze;
+    throw InputError(message.str());
+  }
   GraspOptions options;
   options.wrap = o.wrap;
   options.family_grid = o.grid;
@@ -200,6 +223,7 @@ int runGrasps(const GraspsOptions& o) {
   std::vector<Eigen::Vector2d> polygon;
   if (!o.polygon.empty()) {
     polygon = polygonFrom(o.polygon);
+    validatePolygon(polygon, "--polygon");
     set = solveGrasps(arm, polygon, options, &pairs);
   } else {
     std::vector<ObjectCircle> c;
@@ -311,7 +335,7 @@ void addGraspsCommand(CLI::App& app, int* result) {
       ->capture_default_str();
   cmd->add_option("--grid", o->grid,
                   "Cases 1-4: set-up starts from about G x G cells of (kappa1, s1)")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, kMaxGrid))
       ->capture_default_str();
   cmd->add_option("--svg", o->svg, "Draw one panel per case into this SVG file");
   cmd->add_flag("--json", o->json, "Print JSON");

@@ -122,7 +122,8 @@ void addPlanCommand(CLI::App& app, int* result) {
   plan->add_option("--planner", o->planner, "Planner name (see cgrasp planners)")
       ->capture_default_str();
   plan->add_option("--time", o->time, "Planning time limit, seconds")->capture_default_str();
-  plan->add_option("--seed", o->seed, "Random seed (OMPL's global seed)");
+  plan->add_option("--seed", o->seed, "Random seed (OMPL's global seed)")
+      ->check(CLI::Range(1LL, 4294967295LL));
   plan->add_option("--param", o->params, "Planner parameter name=value (repeatable)");
   plan->add_option("--checker", o->checker, "Collision checker: exact or fcl")
       ->capture_default_str();

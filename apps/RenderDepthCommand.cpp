@@ -156,7 +156,7 @@ void addRenderDepthCommand(CLI::App& app, int* result) {
       ->capture_default_str();
   cmd->add_option("--dropout", o->dropout, "Fraction of pixels without a reading")
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Noise seed")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Noise seed")->capture_default_str()->check(seedValidator());
   cmd->add_flag("--with-arm", o->with_arm,
                 "Draw the arm at the scene's start too (its tubes lie on the table)");
   cmd->add_flag("--json", o->json, "Print JSON");

@@ -257,6 +257,7 @@ void addRunCommand(CLI::App& app, int* result) {
   cmd->add_option("--margin", o->margin, "Obstacles' outlines are grown by this much, m")
       ->capture_default_str();
   cmd->add_option("--delay", o->delay, "Wait at the grasp before lifting, s")
+      ->check(CLI::Range(0.0, 600.0))
       ->capture_default_str();
   cmd->add_option("--time", o->time, "Planning time limit, s")->capture_default_str();
   cmd->add_flag("--sim", o->sim, "Execute on the in-process simulated arm (simulated time)");

@@ -273,8 +273,10 @@ void addViewCommand(CLI::App& app, int* result) {
   cmd->add_option("--out", o->out, "The HTML page to write")->required();
   cmd->add_option("--title", o->title, "The page's title");
   cmd->add_option("--period", o->period, "Without --trajectory: control period, s")
+      ->check(CLI::Range(1e-3, 1.0))
       ->capture_default_str();
   cmd->add_option("--ramp", o->ramp, "Without --trajectory: seconds to reach a rate limit")
+      ->check(CLI::Range(1e-3, 60.0))
       ->capture_default_str();
   bind(cmd, result, [o]() { return runView(*o); });
 }

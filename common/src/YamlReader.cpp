@@ -35,6 +35,16 @@ void YamlReader::checkKeys(const YAML::Node& map, const std::string& where,
     const std::string key = kv.first.as<std::string>();
     if (!allowed.count(key)) fail(joined(where, key), "unknown key");
   }
+  // yaml-cpp keeps every entry of a repeated key and lookups find the first: a second
+  // `wrap:` further down would be silently ignored.
+  std::set<std::string> seen;
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    if (!seen.insert(key).second) {
+      fail(joined(where, key),
+           "duplicate key (line " + std::to_string(kv.first.Mark().line + 1) + ")");
+    }
+  }
 }
 
 YAML::Node YamlReader::required(const YAML::Node& map, const std::string& key,

@@ -122,6 +122,15 @@ Trajectory TimeParameterizer::parameterize(const std::vector<Configuration>& pat
     out.waypoint_times.push_back(out.waypoint_times.back() + profiles.back().duration);
   }
   const double total = out.waypoint_times.back();
+  // A setpoint list this long is a unit mistake (rates of 1e-9, a period of 1e-9 s), not a
+  // motion to send: refuse it rather than fill memory for hours.
+  if (!(total / period <= static_cast<double>(kMaxSetpoints))) {
+    std::ostringstream message;
+    message << "trajectory: the path takes " << total << " s, which at a period of " << period
+            << " s is more than " << kMaxSetpoints
+            << " setpoints (check the arm's rates and the period)";
+    throw InputError(message.str());
+  }
   const auto ticks = static_cast<size_t>(std::floor(total / period + 1e-9));
   size_t segment = 0;
   for (size_t tick = 0; tick <= ticks + 1; ++tick) {

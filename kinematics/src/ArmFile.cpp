@@ -113,6 +113,17 @@ class ArmParser : private detail::YamlReader {
     delay("dead_time", spec.dead_time);
     rate("bending_stiffness", spec.bending_stiffness);
     rate("mass", spec.mass);
+    // Physical plausibility for the physics model: values this far out make MuJoCo's
+    // integration stall or blow up rather than model any arm.
+    auto within = [&](const char* key, double value, double lo, double hi, const char* unit) {
+      if (!(value >= lo && value <= hi)) {
+        std::ostringstream message;
+        message << "must be in [" << lo << ", " << hi << "] " << unit << ", got " << value;
+        fail(where + "." + key, message.str());
+      }
+    };
+    within("bending_stiffness", spec.bending_stiffness, 1e-3, 1e6, "N m^2");
+    within("mass", spec.mass, 1e-3, 1e3, "kg");
     if (const YAML::Node poly = node["coupled_limits"]) {
       const std::string key = where + ".coupled_limits";
       if (!poly.IsSequence()) fail(key, "expected a list of [kappa, length] vertices");

@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 
@@ -214,6 +215,14 @@ MujocoModel::MujocoModel(const Scene& scene, const std::vector<Configuration>& p
     : xml_(mujocoSceneXml(scene, shortestChords(path, options.links_per_section), options)),
       sections_(scene.arm.sectionCount()),
       links_(options.links_per_section) {
+  // MuJoCo's default warning handler prints to stdout, where it would corrupt `simulate
+  // --json`, and appends to MUJOCO_LOG.TXT in the working directory: send warnings to
+  // stderr instead, once for the process.
+  static const bool warnings_to_stderr = [] {
+    mju_user_warning = [](const char* message) { std::fprintf(stderr, "MuJoCo: %s\n", message); };
+    return true;
+  }();
+  (void)warnings_to_stderr;
   // mjVFS is about 2 MB: never on the stack.
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());

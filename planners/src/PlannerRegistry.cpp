@@ -34,13 +34,14 @@
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/rrt/pRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
-#include <ompl/geometric/planners/sbl/pSBL.h>
 #include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
+#include <optional>
 #include <sstream>
+#include <vector>
 
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/planners/GraspConnect.h"
@@ -114,7 +115,8 @@ PlannerRegistry::PlannerRegistry() {
   add("BiEST", stock<og::BiEST>());
   add("ProjEST", stock<og::ProjEST>());
   add("SBL", stock<og::SBL>());
-  add("pSBL", stock<og::pSBL>());
+  // Not pSBL: OMPL 1.5.2's pSBL plans only to a single GoalState ("Unknown type of goal"
+  // with any goal region), so it could never solve a grasp problem.
   add("STRIDE", stock<og::STRIDE>());
   add("PDST", stock<og::PDST>());
   add("SST", stock<og::SST>());
@@ -154,6 +156,32 @@ ob::PlannerPtr PlannerRegistry::allocate(const std::string& name, const ob::Spac
   return planner;
 }
 
+namespace {
+/// The numeric range a parameter declares ("lo:hi" or "lo:step:hi"; integral when no
+/// field has a decimal point), or nothing for other suggestions ("0,1", empty).
+struct DeclaredRange {
+  double lo = 0.0, hi = 0.0;
+  bool integral = false;
+};
+std::optional<DeclaredRange> declaredRange(const std::string& suggestion) {
+  if (suggestion.find(':') == std::string::npos) return std::nullopt;
+  std::vector<double> fields;
+  std::stringstream in(suggestion);
+  std::string field;
+  while (std::getline(in, field, ':')) {
+    char* end = nullptr;
+    const double x = std::strtod(field.c_str(), &end);
+    if (field.empty() || *end != '\0' || !std::isfinite(x)) return std::nullopt;
+    fields.push_back(x);
+  }
+  if (fields.size() < 2 || fields.size() > 3) return std::nullopt;
+  DeclaredRange range{fields.front(), fields.back(),
+                      suggestion.find_first_of(".eE") == std::string::npos};
+  if (!(range.lo <= range.hi)) return std::nullopt;
+  return range;
+}
+}  // namespace
+
 void setPlannerParameters(ob::Planner& planner, const PlannerParameters& parameters) {
   for (const auto& [key, value] : parameters) {
     if (!planner.params().hasParam(key)) {
@@ -169,6 +197,18 @@ void setPlannerParameters(ob::Planner& planner, const PlannerParameters& paramet
     if (end != value.c_str() && *end == '\0' && !std::isfinite(number)) {
       throw InputError("planner " + planner.getName() + ": parameter " + key +
                        " must be finite, got '" + value + "'");
+    }
+    // OMPL's setters take any number their type holds, and some planners crash on values
+    // outside the range they declare (pRRT with 0 threads, STRIDE of degree 0): keep to it.
+    const auto range = declaredRange(planner.params()[key].getRangeSuggestion());
+    if (range && end != value.c_str() && *end == '\0' &&
+        (number < range->lo || number > range->hi ||
+         (range->integral && number != std::floor(number)))) {
+      std::ostringstream message;
+      message << "planner " << planner.getName() << ": parameter " << key << " must be "
+              << (range->integral ? "an integer " : "") << "in [" << range->lo << ", " << range->hi
+              << "], got '" << value << "'";
+      throw InputError(message.str());
     }
     bool set = false;
     try {

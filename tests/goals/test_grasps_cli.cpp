@@ -1,4 +1,5 @@
 // The `cgrasp grasps` contract of CONVENTIONS.md §5: JSON shape and exit codes.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -9,12 +10,12 @@
 namespace {
 struct Run {
   int code = -1;
-  std::string out;
+  std::string out, err;
 };
 
 Run run(const std::string& args) {
   const cgrasp::test::CliResult r = cgrasp::test::runCli("grasps " + args);
-  return {r.code, r.out};
+  return {r.code, r.out, r.err};
 }
 
 bool anyFeasible(const nlohmann::json& j) {
@@ -62,6 +63,16 @@ TEST_CASE("cgrasp grasps: exit codes") {
   CHECK(run("--polygon 0 0 1 1 2 2 --json").code == 2);
   CHECK(run("--polygon 0 0 1 --json").code == 2);
   CHECK(run("--json").code == 2);
+  // Each once a crash, a runaway allocation or accepted nonsense.
+  for (const char* bad : {"--circle -0.15 0.5 --json", "--circle -0.15 0.5 0.18 1 --json",
+                          "--circle -0.15 0.5 0.18 --grid 100000 --json",
+                          "--circle -0.15 0.5 0.18 --per-case 100000000 --json",
+                          "--circle -0.15 0.5 0.18 --squeeze 1 --json",
+                          "--polygon 0 0.4 -0.3 0.6 -0.3 0.4 0 0.6 --json"}) {
+    const Run r = run(bad);
+    CHECK(r.code == 2);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
   // A pair 1 m out: section 3 would have to wrap cir2 (or cir1) from beyond the reach of
   // sections 1 and 2 on it; no case is feasible, so exit 1 with all four cases listed.
   const Run pair = run("--circle 0 1 0.3 --circle 0.1 1 0.2 --json");

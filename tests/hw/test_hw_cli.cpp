@@ -111,6 +111,18 @@ TEST_CASE("cgrasp execute: bad input is exit 2 with one line, an abort exit 1") 
     CHECK(oneLine(r.err));
     CHECK(r.err.find("--udp") != std::string::npos);
   }
+  SECTION("a control period or ramp no arm can use, named") {
+    // A nanosecond period or a ramp of 1e9 s once ran (and filled memory) for hours.
+    for (const char* bad :
+         {"--period 1e-9", "--period 100", "--ramp 1e9", "--silence-timeout -1"}) {
+      const CliResult r = runCli("execute --scene " + kExample + " --path " + good +
+                                 " --no-verify --sim --fast " + bad);
+      CHECK(r.code == 2);
+      CHECK(oneLine(r.err));
+      CHECK(r.err.find(std::string(bad).substr(0, std::string(bad).find(' '))) !=
+            std::string::npos);
+    }
+  }
   SECTION("a path file that does not parse") {
     const std::string bad = writeTempFile("cgrasp_path", ".json", "[{\"kappa\": [0, 3.5");
     const CliResult r = runCli("execute --scene " + kExample + " --path " + bad + " --sim");

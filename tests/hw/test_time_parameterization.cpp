@@ -18,6 +18,19 @@ const std::vector<Configuration> kPath = {{{0.0, 3.5, 0.0}, {0.30, 0.30, 0.40}},
                                           {{1.2, 3.7, 7.5}, {0.36, 0.40, 0.50}}};
 }
 
+TEST_CASE("a trajectory of more than kMaxSetpoints setpoints is refused, not sampled") {
+  const Arm arm = loadArm("octarm");
+  const TimeParameterizer timer(arm, 0.5);
+  double total = 0.0;
+  for (size_t k = 0; k + 1 < kPath.size(); ++k)
+    total += timer.segmentDuration(kPath[k], kPath[k + 1]);
+  // Just inside the cap it samples; a period that would need more setpoints is an error.
+  const double inside = 1.01 * total / static_cast<double>(kMaxSetpoints);
+  CHECK(timer.parameterize(kPath, inside).points.size() <= kMaxSetpoints + 2);
+  CHECK_THROWS_WITH(timer.parameterize(kPath, 0.99 * total / static_cast<double>(kMaxSetpoints)),
+                    Catch::Matchers::Contains("setpoints") && Catch::Matchers::Contains("period"));
+}
+
 TEST_CASE("a single-variable move takes the analytic trapezoid time") {
   const Arm arm = loadArm("octarm");
   const TimeParameterizer timer(arm, 0.5);  // section 3: 1 1/(m s), 2 1/(m s^2)

@@ -84,6 +84,25 @@ TEST_CASE("bad arm files are one-line errors naming file, key and value") {
   CHECK_THAT(errorOf("sections:\n  - {kappa: [0, 1], length: [0.2, 0.4], radius: 0.03,"
                      " coupled_limits: [[0, 0.2], [1, 0.2], [0.5, 0.4], [0.5, 0.3]]}\n"),
              Contains("coupled_limits") && Contains("convex"));
+  // A key given twice: yaml-cpp keeps both and reads the first, so the second is an error.
+  CHECK_THAT(errorOf("name: x\nname: y\nsections:\n  - {kappa: [0, 1], length: [0.2, 0.4], "
+                     "radius: 0.03}\n"),
+             Contains("name") && Contains("duplicate key") && Contains("line 2"));
+  CHECK_THAT(errorOf("sections:\n  - {kappa: [0, 1], length: [0.2, 0.4], radius: 0.03, "
+                     "radius: 0.05}\n"),
+             Contains("sections[0].radius") && Contains("duplicate key"));
+  // Physical values the physics cannot model (MuJoCo stalls on them) are refused.
+  for (const char* bad :
+       {"bending_stiffness: 1e300", "bending_stiffness: 1e-9", "mass: 1e-12", "mass: 1e300"}) {
+    const std::string key = std::string(bad).substr(0, std::string(bad).find(':'));
+    CHECK_THAT(errorOf("sections:\n  - {kappa: [0, 1], length: [0.2, 0.4], radius: 0.03, " +
+                       std::string(bad) + "}\n"),
+               Contains("sections[0]." + key) && Contains("must be in"));
+  }
+  CHECK_NOTHROW(
+      parseArm("sections:\n  - {kappa: [0, 1], length: [0.2, 0.4], radius: 0.03, "
+               "bending_stiffness: 40, mass: 1.2}\n",
+               "arm.yaml"));
 }
 
 TEST_CASE("a missing arm file names the path") {

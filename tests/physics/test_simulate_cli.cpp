@@ -88,6 +88,9 @@ TEST_CASE("simulate: bad input is exit 2 with one line naming what is wrong") {
       {"--scene " + scene + " --path " + op1Plan() + " --delay -1", "--delay"},
       {"--scene " + scene + " --path " + op1Plan() + " --lift nan", "--lift"},
       {"--scene " + scene + " --path " + op1Plan() + " --links 1", "links per section"},
+      // Both once ran for hours: a billion seconds of waiting, a nanosecond time step.
+      {"--scene " + scene + " --path " + op1Plan() + " --delay 1e9", "--delay"},
+      {"--scene " + scene + " --path " + op1Plan() + " --timestep 1e-9", "--timestep"},
       {"--scene " + scene + " --path /nonexistent/plan.json", "/nonexistent/plan.json"},
       {"--scene /nonexistent/scene.yaml --path " + op1Plan(), "/nonexistent/scene.yaml"},
       {"--scene " + kScenes + "op2_avoid_two.yaml --path " + op1Plan(), "not a certified"},

@@ -1,5 +1,7 @@
 #include <ompl/base/SpaceInformation.h>
+#include <array>
 #include <catch2/catch.hpp>
+#include <vector>
 
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/kinematics/ArmFile.h"
@@ -47,6 +49,24 @@ TEST_CASE("planner parameters are set by name and checked") {
     CHECK_THROWS_WITH(PlannerRegistry::instance().allocate("GraspConnect", si, {{"uncurl", bad}}),
                       Contains("uncurl") && Contains("[0, 1]") && Contains(bad));
   }
+  // Values outside the range a planner declares: pRRT with no threads aborted in OMPL,
+  // STRIDE of degree 0 failed an Eigen assertion, RAMP with no population crashed.
+  const std::vector<std::array<const char*, 4>> outside = {
+      {"pRRT", "thread_count", "0", "[1, 64]"},
+      {"pRRT", "thread_count", "-1", "[1, 64]"},
+      {"STRIDE", "degree", "0", "[2, 20]"},
+      {"RAMP", "population_size", "0", "[2, 50]"},
+      {"GraspConnect", "via_attempts", "1.5", "integer"},
+      {"RRTstar", "goal_bias", "2", "[0, 1]"}};
+  for (const auto& [name, key, value, range] : outside) {
+    CHECK_THROWS_WITH(PlannerRegistry::instance().allocate(name, si, {{key, value}}),
+                      Contains(name) && Contains(key) && Contains(range) && Contains(value));
+  }
+  CHECK(PlannerRegistry::instance()
+            .allocate("pRRT", si, {{"thread_count", "2"}})
+            ->params()
+            .getParam("thread_count")
+            ->getValue() == "2");
   CHECK_THROWS_WITH(PlannerRegistry::instance().allocate("NoSuchPlanner", si),
                     Contains("NoSuchPlanner"));
   CHECK_THROWS_AS(parsePlannerParameters({"range"}), InputError);

@@ -100,11 +100,19 @@ TEST_CASE("the physical keys of §10 default, parse, round-trip and are validate
   REQUIRE(back.objects[2].friction == 0.8);
   // Defaults are not written: a planning scene stays as short as §6 shows it.
   REQUIRE(sceneToYaml(plain, "octarm").find("friction") == std::string::npos);
-  requireError(replaced("{id: can,", "{id: can, mass: 0,"), {"objects[1].mass", "positive"});
+  requireError(replaced("{id: can,", "{id: can, mass: 0,"), {"objects[1].mass", "[0.001, 1000]"});
+  // Beyond what the physics can model: MuJoCo stalled (1e-12 kg), printed a Qhull dump
+  // (1e-9 m) or flooded its output with warnings (friction 1e300) on these.
+  requireError(replaced("{id: can,", "{id: can, mass: 1e-12,"), {"objects[1].mass", "1e-12"});
+  requireError(replaced("{id: can,", "{id: can, height: 1e-9,"), {"objects[1].height", "1e-09"});
+  requireError(replaced("{id: can,", "{id: can, height: 1e300,"), {"objects[1].height"});
+  requireError(replaced("{id: can,", "{id: can, friction: 1e300,"),
+               {"objects[1].friction", "[0, 10]"});
+  requireError(kBase + "table_friction: 1e300\n", {"table_friction", "[0, 10]"});
   requireError(replaced("{id: can,", "{id: can, height: -0.1,"), {"objects[1].height"});
   requireError(replaced("{id: can,", "{id: can, friction: -1,"), {"objects[1].friction"});
   requireError(replaced("{id: can,", "{id: can, friction: .nan,"), {"objects[1].friction"});
-  requireError(kBase + "table_friction: -0.2\n", {"table_friction", "negative"});
+  requireError(kBase + "table_friction: -0.2\n", {"table_friction", "-0.2"});
   requireError(kBase + "table_friction: [1]\n", {"table_friction"});
 }
 
@@ -142,6 +150,14 @@ TEST_CASE("bad scene files are one-line errors naming the file, key and value") 
   }
   SECTION("unknown key in a circle") {
     requireError(replaced("radius: 0.05}", "radius: 0.05, r: 1}"), {"objects[1].circle.r"});
+  }
+  SECTION("duplicate key") {
+    // yaml-cpp keeps both and lookups read the first: the second wrap would be ignored.
+    requireError(kBase + "wrap: 0.9\n", {"wrap", "duplicate key"});
+  }
+  SECTION("duplicate key in an object") {
+    requireError(replaced("{id: can,", "{id: can, mass: 0.2, mass: 0.4,"),
+                 {"objects[1].mass", "duplicate key"});
   }
   SECTION("unknown target id") {
     requireError(replaced("target: box", "target: cup"), {"target", "'cup'"});

@@ -247,6 +247,54 @@ const SceneObject& Scene::targetObject() const {
   return objects[static_cast<size_t>(i)];
 }
 
+void validatePolygon(const std::vector<Eigen::Vector2d>& p, const std::string& name) {
+  auto fail = [&](const std::string& key, const std::string& problem) {
+    throw InputError(key + ": " + problem);
+  };
+  const std::string& key = name;
+  auto finite = [&](double v, const std::string& where) {
+    if (!std::isfinite(v)) fail(where, "expected a finite number, got " + num(v));
+  };
+  if (p.size() < 3) {
+    fail(key, "needs at least 3 vertices, got " + std::to_string(p.size()));
+  }
+  for (size_t k = 0; k < p.size(); ++k) {
+    finite(p[k].x(), key + "[" + std::to_string(k) + "][0]");
+    finite(p[k].y(), key + "[" + std::to_string(k) + "][1]");
+  }
+  const size_t n = p.size();
+  for (size_t a = 0; a < n; ++a) {
+    if ((p[a] - p[(a + 1) % n]).norm() == 0.0) {
+      fail(key,
+           "vertices " + std::to_string(a) + " and " + std::to_string((a + 1) % n) + " coincide");
+    }
+  }
+  for (size_t a = 0; a < n; ++a) {
+    for (size_t b = a + 1; b < n; ++b) {
+      const bool adjacent = b == a + 1 || (a == 0 && b == n - 1);
+      if (adjacent) {
+        // Adjacent edges share a vertex; they may not fold back onto each other.
+        const size_t shared = (b == a + 1) ? b : a;
+        const Eigen::Vector2d& s = p[shared];
+        const Eigen::Vector2d& u = p[(shared + n - 1) % n];
+        const Eigen::Vector2d& v = p[(shared + 1) % n];
+        if (cross(u - s, v - s) == 0.0 && (u - s).dot(v - s) > 0.0) {
+          fail(key, "edges at vertex " + std::to_string(shared) + " overlap");
+        }
+        continue;
+      }
+      if (segmentsTouch(p[a], p[(a + 1) % n], p[b], p[(b + 1) % n])) {
+        fail(key,
+             "self-intersecting: edge " + std::to_string(a) + " meets edge " + std::to_string(b));
+      }
+    }
+  }
+  const double area = std::abs(signedArea(p));
+  double extent = 0.0;
+  for (const auto& v : p) extent = std::max(extent, (v - p[0]).norm());
+  if (!(area > 1e-12 * extent * extent)) fail(key, "zero area");
+}
+
 void validateScene(const Scene& scene) {
   auto fail = [&](const std::string& key, const std::string& problem) {
     throw InputError(scene.source + ": " + key + ": " + problem);
@@ -259,8 +307,8 @@ void validateScene(const Scene& scene) {
   if (!(scene.wrap > 0.0 && scene.wrap <= 2.0))
     fail("wrap", "must be in (0, 2], got " + num(scene.wrap));
   finite(scene.table_friction, "table_friction");
-  if (scene.table_friction < 0.0) {
-    fail("table_friction", "must not be negative, got " + num(scene.table_friction));
+  if (!(scene.table_friction >= 0.0 && scene.table_friction <= 10.0)) {
+    fail("table_friction", "must be in [0, 10], got " + num(scene.table_friction));
   }
   finite(scene.squeeze, "squeeze");
   if (scene.squeeze < 0.0) fail("squeeze", "must not be negative, got " + num(scene.squeeze));
@@ -304,9 +352,14 @@ void validateScene(const Scene& scene) {
     finite(o.height, where + ".height");
     finite(o.mass, where + ".mass");
     finite(o.friction, where + ".friction");
-    if (!(o.height > 0.0)) fail(where + ".height", "must be positive, got " + num(o.height));
-    if (!(o.mass > 0.0)) fail(where + ".mass", "must be positive, got " + num(o.mass));
-    if (o.friction < 0.0) fail(where + ".friction", "must not be negative, got " + num(o.friction));
+    // Bounded to what the physics can model (CONVENTIONS.md §10): a 1e-12 kg or 1e-9 m object,
+    // or a friction of 1e300, stalls or blows up MuJoCo instead of describing an object.
+    if (!(o.height >= 1e-3 && o.height <= 10.0))
+      fail(where + ".height", "must be in [0.001, 10] m, got " + num(o.height));
+    if (!(o.mass >= 1e-3 && o.mass <= 1e3))
+      fail(where + ".mass", "must be in [0.001, 1000] kg, got " + num(o.mass));
+    if (!(o.friction >= 0.0 && o.friction <= 10.0))
+      fail(where + ".friction", "must be in [0, 10], got " + num(o.friction));
     switch (o.kind) {
       case SceneObject::Kind::Circle:
         finite(o.center.x(), where + ".circle.center[0]");
@@ -326,49 +379,9 @@ void validateScene(const Scene& scene) {
                                         ", " + num(o.size.y()) + "]");
         }
         break;
-      case SceneObject::Kind::Polygon: {
-        const std::string key = where + ".polygon";
-        const auto& p = o.polygon;
-        if (p.size() < 3) {
-          fail(key, "needs at least 3 vertices, got " + std::to_string(p.size()));
-        }
-        for (size_t k = 0; k < p.size(); ++k) {
-          finite(p[k].x(), key + "[" + std::to_string(k) + "][0]");
-          finite(p[k].y(), key + "[" + std::to_string(k) + "][1]");
-        }
-        const size_t n = p.size();
-        for (size_t a = 0; a < n; ++a) {
-          if ((p[a] - p[(a + 1) % n]).norm() == 0.0) {
-            fail(key, "vertices " + std::to_string(a) + " and " + std::to_string((a + 1) % n) +
-                          " coincide");
-          }
-        }
-        for (size_t a = 0; a < n; ++a) {
-          for (size_t b = a + 1; b < n; ++b) {
-            const bool adjacent = b == a + 1 || (a == 0 && b == n - 1);
-            if (adjacent) {
-              // Adjacent edges share a vertex; they may not fold back onto each other.
-              const size_t shared = (b == a + 1) ? b : a;
-              const Eigen::Vector2d& s = p[shared];
-              const Eigen::Vector2d& u = p[(shared + n - 1) % n];
-              const Eigen::Vector2d& v = p[(shared + 1) % n];
-              if (cross(u - s, v - s) == 0.0 && (u - s).dot(v - s) > 0.0) {
-                fail(key, "edges at vertex " + std::to_string(shared) + " overlap");
-              }
-              continue;
-            }
-            if (segmentsTouch(p[a], p[(a + 1) % n], p[b], p[(b + 1) % n])) {
-              fail(key, "self-intersecting: edge " + std::to_string(a) + " meets edge " +
-                            std::to_string(b));
-            }
-          }
-        }
-        const double area = std::abs(signedArea(p));
-        double extent = 0.0;
-        for (const auto& v : p) extent = std::max(extent, (v - p[0]).norm());
-        if (!(area > 1e-12 * extent * extent)) fail(key, "zero area");
+      case SceneObject::Kind::Polygon:
+        validatePolygon(o.polygon, scene.source + ": " + where + ".polygon");
         break;
-      }
     }
   }
   if (scene.target.empty()) fail("target", "missing");

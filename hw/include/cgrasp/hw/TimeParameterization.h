@@ -17,6 +17,7 @@
 /// watchdog stopped the run.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "cgrasp/kinematics/Arm.h"
@@ -47,6 +48,9 @@ struct Trajectory {
 
 /// m: the follower's default tracking limit (FollowerOptions::tracking_limit).
 constexpr double kDefaultTrackingLimit = 0.05;
+/// The most setpoints parameterize() makes (2.8 h at the default 10 ms period); longer
+/// trajectories are refused as input mistakes.
+constexpr std::size_t kMaxSetpoints = 1000000;
 
 class TimeParameterizer {
  public:
@@ -61,6 +65,7 @@ class TimeParameterizer {
                     double tracking_limit = kDefaultTrackingLimit);
 
   /// Times `path` (at least one configuration) and samples it every `period` seconds.
+  /// InputError when that would take more than kMaxSetpoints setpoints.
   Trajectory parameterize(const std::vector<Configuration>& path, double period) const;
 
   /// The shortest rest-to-rest duration of the straight motion a -> b under the limits.

@@ -32,7 +32,8 @@ class PlannerRegistry {
 
   /// A new planner `name` with `parameters` applied through OMPL's ParamSet. Throws
   /// InputError for an unknown planner, an unknown parameter (listing the known ones) or
-  /// a value the planner rejects.
+  /// a value the planner rejects or that lies outside the range it declares
+  /// (getRangeSuggestion, "lo:step:hi"; integral when the range is).
   ompl::base::PlannerPtr allocate(const std::string& name,
                                   const ompl::base::SpaceInformationPtr& si,
                                   const PlannerParameters& parameters = {}) const;

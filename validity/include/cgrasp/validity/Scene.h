@@ -99,4 +99,8 @@ void writeSceneFile(const std::string& path, const Scene& scene, const std::stri
 /// inside the arm's limits. Throws InputError "<scene.source>: <key>: <problem>".
 void validateScene(const Scene& scene);
 
+/// The polygon rules of validateScene alone (>= 3 finite vertices, simple, non-zero area),
+/// for outlines given elsewhere (the command line). Throws InputError "<name>: <problem>".
+void validatePolygon(const std::vector<Eigen::Vector2d>& vertices, const std::string& name);
+
 }  // namespace cgrasp

@@ -20,7 +20,8 @@ class YamlReader {
   YAML::Node load(const std::string& text) const;
   /// Throws InputError "source: key: problem" (no key part when `key` is empty).
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
-  /// Fails on the first key of `map` not in `allowed`; `where` prefixes its name.
+  /// Fails on the first key of `map` not in `allowed`, and on a key given twice; `where`
+  /// prefixes its name.
   void checkKeys(const YAML::Node& map, const std::string& where,
                  const std::set<std::string>& allowed) const;
   /// map[key], failing when it is missing.
