@@ -153,8 +153,9 @@ void addDemoCommand(CLI::App& app, int* result) {
       ->capture_default_str();
   demo->add_option("--report", o->report, "Where to write the operation's page (HTML)")
       ->capture_default_str();
-  demo->add_option("--udp", o->udp, "Drive the arm whose controller listens at HOST:PORT (§8)");
-  demo->add_flag("--sim", o->sim, "Drive the simulated arm, not physics (no lift)");
+  auto* udp =
+      demo->add_option("--udp", o->udp, "Drive the arm whose controller listens at HOST:PORT (§8)");
+  demo->add_flag("--sim", o->sim, "Drive the simulated arm, not physics (no lift)")->excludes(udp);
   demo->add_option("--seed", o->seed, "Random seed")
       ->capture_default_str()
       ->check(CLI::Range(1LL, 4294967295LL));

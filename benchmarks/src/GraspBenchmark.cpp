@@ -52,6 +52,12 @@ std::string joinCases(const std::vector<int>& cases) {
   return cases.empty() ? "none" : os.str();
 }
 
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 PlannerParameters parametersFor(const ob::Planner& planner, const std::string& name,
                                 const std::vector<std::string>& assignments) {
   PlannerParameters out;
@@ -99,6 +105,21 @@ std::vector<std::string> runGraspBenchmark(const GraspBenchmarkRequest& request)
     std::filesystem::create_directories(request.log, ec);
     if (ec) throw InputError(request.log + ": cannot create log folder (" + ec.message() + ")");
   }
+  // Every log's name, known before any run: a log that cannot be written, or two scenes
+  // that would write the same one, must not cost a whole benchmark to find out.
+  std::vector<std::string> log_names;
+  std::set<std::string> taken;
+  for (const std::string& file : request.scenes) {
+    const std::string name = std::filesystem::path(file).stem().string();
+    const std::string log =
+        folder ? (std::filesystem::path(request.log) / (name + ".log")).string() : request.log;
+    if (!taken.insert(log).second) {
+      throw InputError(file + ": its log " + log +
+                       " is another scene's too (scenes need distinct file names)");
+    }
+    if (!std::ofstream(log, std::ios::app)) throw InputError(log + ": cannot write benchmark log");
+    log_names.push_back(log);
+  }
   // Runs of this shard: r = index, index + count, ... below runs.
   const unsigned int runs =
       request.runs > request.shard.index
@@ -128,11 +149,25 @@ std::vector<std::string> runGraspBenchmark(const GraspBenchmarkRequest& request)
     bench.addExperimentParameter(
         "shard", "VARCHAR",
         std::to_string(request.shard.index) + "/" + std::to_string(request.shard.count));
+    std::set<std::string> used;
     for (const auto& planner_name : request.planners) {
       ob::PlannerPtr planner =
           PlannerRegistry::instance().allocate(planner_name, ss.getSpaceInformation());
-      setPlannerParameters(*planner, parametersFor(*planner, planner_name, request.parameters));
+      const PlannerParameters parameters =
+          parametersFor(*planner, planner_name, request.parameters);
+      for (const auto& [key, value] : parameters) {
+        used.insert(key);
+        used.insert(planner_name + "." + key);
+      }
+      setPlannerParameters(*planner, parameters);
       bench.addPlanner(planner);
+    }
+    // A parameter no benchmarked planner has would be silently ignored: say so instead.
+    for (const auto& [key, value] : parsePlannerParameters(request.parameters)) {
+      if (!used.count(key)) {
+        throw InputError("--param " + key + "=" + value + ": none of the planners (" +
+                         joinNames(request.planners) + ") has this parameter");
+      }
     }
     const CountingChecker* counter = problem.counter();
     auto* counter_mut = const_cast<CountingChecker*>(counter);
@@ -158,9 +193,10 @@ std::vector<std::string> runGraspBenchmark(const GraspBenchmarkRequest& request)
     ot::Benchmark::Request req(request.time, request.memory, runs, 0.05, request.progress, false,
                                false);
     bench.benchmark(req);
-    const std::string log =
-        folder ? (std::filesystem::path(request.log) / (name + ".log")).string() : request.log;
-    if (!bench.saveResultsToFile(log.c_str()))
+    const std::string& log = log_names[logs.size()];
+    const bool saved = bench.saveResultsToFile(log.c_str());
+    std::error_code size_error;
+    if (!saved || std::filesystem::file_size(log, size_error) == 0 || size_error)
       throw InputError(log + ": cannot write benchmark log");
     logs.push_back(log);
   }

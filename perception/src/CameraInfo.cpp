@@ -40,8 +40,13 @@ class CameraInfoParser : private detail::YamlReader {
         root["distortion_model"] ? scalar(root["distortion_model"], "distortion_model") : "";
     std::vector<double> c;
     if (const YAML::Node d = root["distortion_coefficients"]) {
-      const YAML::Node data = d.IsMap() ? d["data"] : YAML::Node();
-      const size_t n = data && data.IsSequence() ? data.size() : 0;
+      // Its length is the model's to judge (below): take the declared cols, so that data
+      // of another length is reported against them ("expected 5 numbers").
+      const YAML::Node cols = d.IsMap() ? d["cols"] : YAML::Node();
+      const double n = cols ? number(cols, "distortion_coefficients.cols") : 0.0;
+      if (!(n >= 0.0 && n <= 16.0 && n == std::floor(n))) {
+        fail("distortion_coefficients.cols", "expected a whole number in 0..16");
+      }
       c = matrix(d, "distortion_coefficients", 1, static_cast<int>(n));
     }
     if (model == "plumb_bob") {

@@ -312,8 +312,11 @@ void writeDepthImage(const std::string& path, const DepthImage& image, double de
     writeDepthPfm(path, image);
   } else if (endsWith(path, ".png")) {
     writeDepthPng(path, image, depth_scale);
-  } else {
+  } else if (endsWith(path, ".pgm")) {
     writeDepthPgm(path, image, depth_scale);
+  } else {
+    // A PGM under "r.jpg" would mislead whoever opens it.
+    throw InputError(path + ": a depth image is written as .png, .pgm or .pfm");
   }
 }
 

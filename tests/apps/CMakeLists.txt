@@ -1,4 +1,4 @@
-cgrasp_add_test(test_apps SOURCES test_svg_cli.cpp test_plan_cli.cpp LIBS nlohmann_json::nlohmann_json)
+cgrasp_add_test(test_apps SOURCES test_svg_cli.cpp test_plan_cli.cpp test_bad_input_cli.cpp LIBS nlohmann_json::nlohmann_json)
 
 # The viewer page in a headless browser. Registered whether or not chromium is found, so
 # that CI without it fails with a message rather than passing on nothing.

@@ -153,8 +153,10 @@ TEST_CASE("Bad camera_info files are one-line InputErrors naming the file and ke
              Catch::Contains("distortion_model") && Catch::Contains("equidistant"));
   CHECK_THAT(infoError(replaced(kInfo, "cols: 5", "cols: 4")),
              Catch::Contains("distortion_coefficients"));
+  // Two numbers where cols says 5: reported against the declared 5 (it said "expected 1x2,
+  // got 1x5", the sizes swapped).
   CHECK_THAT(infoError(replaced(kInfo, "0.07, 0.001, -0.0005, 0.01]", "0.07]")),
-             Catch::Contains("distortion_coefficients"));
+             Catch::Contains("distortion_coefficients.data") && Catch::Contains("5 numbers"));
   CHECK_THAT(infoError(replaced(kInfo, "-0.28, 0.07", ".nan, 0.07")),
              Catch::Contains("distortion_coefficients.data[0]"));
   CHECK_THAT(infoError(replaced(kInfo, "570.3, 0, 319.5, 0, 571.2", "570.3, 2, 319.5, 0, 571.2")),

@@ -64,7 +64,7 @@ void writeDepthPfm(const std::string& path, const DepthImage& image);
 /// Writes a 16-bit grey PNG with round(depth / depth_scale) per pixel, as writeDepthPgm.
 void writeDepthPng(const std::string& path, const DepthImage& image, double depth_scale);
 /// Writes a depth image by the file name's extension: ".pfm" float metres, ".png" 16-bit
-/// PNG, else 16-bit PGM.
+/// PNG, ".pgm" 16-bit PGM; InputError for any other name.
 void writeDepthImage(const std::string& path, const DepthImage& image, double depth_scale);
 
 /// Reads a binary (P6) PPM of 8 or 16 bits per channel (16 bits are scaled to 8).

@@ -1,0 +1,94 @@
+// Bad input to the commands is a one-line error and exit 2, found before any work is done:
+// each case here once crashed, ran for hours, wrote the wrong file or passed silently.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "support/CliRun.h"
+
+using cgrasp::test::CliResult;
+using cgrasp::test::runCli;
+
+namespace {
+const std::string kDemo = std::string(CGRASP_SOURCE_DIR) + "/data/scenes/demo.yaml";
+
+bool oneLine(const std::string& text) {
+  return !text.empty() && text.find('\n') == text.size() - 1;
+}
+}  // namespace
+
+TEST_CASE("cgrasp bench: an unwritable log, a shared log name or an unused parameter is exit 2") {
+  const auto dir = std::filesystem::temp_directory_path() / "cgrasp_bench_bad_input";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "other");
+  std::filesystem::copy_file(kDemo, dir / "other" / "demo.yaml");
+  const std::string quick = " --runs 1 --time 0.05 --planners GraspConnect,RRTConnect";
+  struct Case {
+    std::string args, fragment;
+  };
+  const std::vector<Case> cases = {
+      // OMPL only printed that it could not write, and the command exited 0.
+      {"--scene " + kDemo + " --log /nonexistent/dir/demo.log", "/nonexistent/dir/demo.log"},
+      // The second scene's log overwrote the first's.
+      {"--scene " + kDemo + " --scene " + (dir / "other" / "demo.yaml").string() + " --log " +
+           (dir / "logs").string(),
+       "distinct file names"},
+      // A parameter no planner has was ignored.
+      {"--scene " + kDemo + " --param rnage=0.3 --log " + (dir / "a.log").string(), "rnage"},
+      {"--scene " + kDemo + " --param RRT.range=0.3 --log " + (dir / "b.log").string(),
+       "RRT.range"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.args);
+    const CliResult r = runCli("bench " + c.args + quick);
+    CHECK(r.code == 2);
+    CHECK(oneLine(r.err));
+    CHECK(r.err.find(c.fragment) != std::string::npos);
+  }
+  // Parameters a planner has are taken, by name or qualified.
+  const CliResult good = runCli("bench --scene " + kDemo + " --param RRTConnect.range=0.3" +
+                                " --param uncurl=0.5 --log " + (dir / "c.log").string() + quick);
+  CHECK(good.code == 0);
+  CHECK(std::filesystem::file_size(dir / "c.log") > 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("cgrasp render-depth writes only the image formats it names") {
+  const auto out = std::filesystem::temp_directory_path() / "cgrasp_render_bad.jpg";
+  std::filesystem::remove(out);
+  const CliResult r =
+      runCli("render-depth --scene " + kDemo + " --camera " + std::string(CGRASP_SOURCE_DIR) +
+             "/data/cameras/kinect_overhead.yaml --out " + out.string());
+  CHECK(r.code == 2);
+  CHECK(oneLine(r.err));
+  CHECK(r.err.find(out.string()) != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(out));  // it once wrote a PGM under this name
+}
+
+TEST_CASE("options with a range say which option and value are out of it") {
+  const std::string plan =
+      (std::filesystem::temp_directory_path() / "cgrasp_bad_plan.json").string();
+  REQUIRE(runCli("plan --scene " + kDemo + " --json > " + plan).code == 0);
+  const std::vector<std::string> bads = {
+      "plan --scene " + kDemo + " --seed 0", "generate --seed -1 --out /tmp/cgrasp_never",
+      "fk --kappa 0 3.5 0 --length 0.3 0.3 0.4 --samples 100000000",
+      "demo --sim --udp 127.0.0.1:9"};
+  for (const std::string& bad : bads) {
+    INFO(bad);
+    const CliResult r = runCli(bad);
+    CHECK(r.code == 2);
+    CHECK(oneLine(r.err));
+    CHECK(r.err.find("--") != std::string::npos);
+  }
+  // A start configuration outside the ranges is not offered fk's --ignore-limits.
+  const CliResult start = runCli("execute --scene " + kDemo + " --path " + plan +
+                                 " --sim --fast --sim-kappa 9 3.5 0 --sim-length 0.3 0.3 0.4");
+  CHECK(start.code == 2);
+  CHECK(start.err.find("--sim-kappa[0]") != std::string::npos);
+  CHECK(start.err.find("--ignore-limits") == std::string::npos);
+  CHECK(runCli("fk --kappa 9 3.5 0 --length 0.3 0.3 0.4").err.find("--ignore-limits") !=
+        std::string::npos);
+  std::filesystem::remove(plan);
+}
