@@ -1,6 +1,8 @@
 #include "cgrasp/common/detail/YamlReader.h"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "cgrasp/common/InputError.h"
 
@@ -14,7 +16,13 @@ std::string joined(const std::string& where, const std::string& key) {
 
 YAML::Node YamlReader::load(const std::string& text) const {
   try {
-    return YAML::Load(text);
+    // A second document ("---") would be ignored without a word: refuse it.
+    std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      fail("", "holds " + std::to_string(documents.size()) +
+                   " YAML documents (separated by ---); expected one");
+    }
+    return documents.empty() ? YAML::Node() : documents.front();
   } catch (const YAML::Exception& e) {
     fail("", "malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }

@@ -155,6 +155,11 @@ TEST_CASE("bad scene files are one-line errors naming the file, key and value") 
     // yaml-cpp keeps both and lookups read the first: the second wrap would be ignored.
     requireError(kBase + "wrap: 0.9\n", {"wrap", "duplicate key"});
   }
+  SECTION("a second YAML document") {
+    // yaml-cpp's Load reads the first document only: the second's wrap would be ignored.
+    requireError(kBase + "---\nwrap: 0.9\n", {"2 YAML documents"});
+    CHECK_NOTHROW(parseScene("---\n" + kBase, "marked.yaml", "."));
+  }
   SECTION("duplicate key in an object") {
     requireError(replaced("{id: can,", "{id: can, mass: 0.2, mass: 0.4,"),
                  {"objects[1].mass", "duplicate key"});
