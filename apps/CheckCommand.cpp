@@ -21,6 +21,7 @@ struct CheckOptions {
   std::string configs;
   std::string checker = "exact";
   double excess = 1e-3;
+  bool excess_given = false;
   bool json = false;
 };
 
@@ -29,6 +30,9 @@ int runCheck(const CheckOptions& o) {
   const std::vector<Configuration> configs = readConfigurations(o.configs, scene.arm);
   std::unique_ptr<CollisionChecker> checker;
   if (o.checker == "exact") {
+    // The exact checker has no capsules: an excess would be silently ignored.
+    if (o.excess_given)
+      throw InputError("--excess: only for --checker fcl (the exact checker has none)");
     checker = std::make_unique<ExactPlanarChecker>(scene);
   } else if (o.checker == "fcl") {
     if (!(o.excess > 0.0) || !std::isfinite(o.excess)) {
@@ -71,6 +75,8 @@ void addCheckCommand(CLI::App& app, int* result) {
   cmd->add_option("--checker", o->checker, "exact (planar, reference) or fcl (capsules)")
       ->capture_default_str();
   cmd->add_option("--excess", o->excess, "Capsule excess over the tube for --checker fcl, m")
+      ->check(CLI::Range(1e-6, 0.05))
+      ->each([o](const std::string&) { o->excess_given = true; })
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print JSON");
   bind(cmd, result, [o]() { return runCheck(*o); });

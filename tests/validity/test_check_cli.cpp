@@ -115,6 +115,13 @@ TEST_CASE("cgrasp check: bad input exits 2 with a one-line message") {
       "cgrasp_check_bad5.json", R"([{"kappa": [0, 3.5, 0], "length": [0.3, 0.3, 0.4], "rgb": 1}])");
   bad("check --scene " + kScene + " --configs " + unknown + " --json", "[0].rgb: unknown key");
   bad("check --scene " + kScene + " --configs " + good + " --checker magic --json", "magic");
+  // The exact checker has no capsules: an excess given to it was silently ignored.
+  bad("check --scene " + kScene + " --configs " + good + " --excess 0.002 --json", "--excess");
+  bad("check --scene " + kScene + " --configs " + good + " --checker fcl --excess 1e9 --json",
+      "--excess");
+  CHECK(
+      run("check --scene " + kScene + " --configs " + good + " --checker fcl --excess 0.002 --json")
+          .code != 2);
 }
 
 TEST_CASE("cgrasp check: absurd but finite values are judged at once, overflow is bad input") {
