@@ -1,6 +1,7 @@
 #include "cgrasp/common/detail/YamlReader.h"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -12,17 +13,48 @@ namespace {
 std::string joined(const std::string& where, const std::string& key) {
   return where.empty() ? key : where + "." + key;
 }
+
+/// The 1-based line where a second document begins ("---" after content, or content after
+/// "..."), else 0. Marker lines start in column 0, which a top-level mapping's values
+/// (indented, or flow) never do.
+int secondDocumentLine(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  bool content = false, ended = false;
+  for (int number = 1; std::getline(in, line); ++number) {
+    auto marker = [&line](const char* m) {
+      return line.compare(0, 3, m) == 0 &&
+             (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+    };
+    const bool start = marker("---");
+    if (start && content) return number;
+    if (marker("...")) {
+      ended = true;
+      continue;
+    }
+    const size_t first = line.find_first_not_of(" \t\r");
+    std::string rest = start ? line.substr(3) : line;
+    const size_t body = rest.find_first_not_of(" \t\r");
+    const bool has_content =
+        body != std::string::npos && rest[body] != '#' && !(first == 0 && line[0] == '%');
+    if (has_content) {
+      if (ended) return number;
+      content = true;
+    }
+  }
+  return 0;
+}
 }  // namespace
 
 YAML::Node YamlReader::load(const std::string& text) const {
   try {
-    // A second document ("---") would be ignored without a word: refuse it.
-    std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      fail("", "holds " + std::to_string(documents.size()) +
-                   " YAML documents (separated by ---); expected one");
+    YAML::Node root = YAML::Load(text);
+    // Load reads the first document only: a second one would be ignored without a word.
+    // (Not LoadAll: yaml-cpp 0.7's loops forever on some malformed inputs.)
+    if (const int line = secondDocumentLine(text)) {
+      fail("", "a second YAML document starts at line " + std::to_string(line) + "; expected one");
     }
-    return documents.empty() ? YAML::Node() : documents.front();
+    return root;
   } catch (const YAML::Exception& e) {
     fail("", "malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }

@@ -157,7 +157,8 @@ TEST_CASE("bad scene files are one-line errors naming the file, key and value") 
   }
   SECTION("a second YAML document") {
     // yaml-cpp's Load reads the first document only: the second's wrap would be ignored.
-    requireError(kBase + "---\nwrap: 0.9\n", {"2 YAML documents"});
+    requireError(kBase + "---\nwrap: 0.9\n", {"second YAML document"});
+    requireError(kBase + "...\nwrap: 0.9\n", {"second YAML document"});
     CHECK_NOTHROW(parseScene("---\n" + kBase, "marked.yaml", "."));
   }
   SECTION("duplicate key in an object") {
