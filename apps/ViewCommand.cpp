@@ -1,13 +1,16 @@
 // cgrasp view: one self-contained HTML page of a planned grasp, the arm animated along
 // its timed trajectory (the one `execute` wrote, or the path timed here the same way), with
 // measured states as a ghost when given.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include "CliSupport.h"
 #include "HtmlReport.h"
@@ -94,10 +97,43 @@ void readGrasp(const nlohmann::json& plan, const std::string& path, ReportConten
 }
 
 /// `cgrasp execute --trajectory F.json` output (hw/TrajectorySink.h).
-void readTrajectoryJson(const std::string& path, int sections, ReportContent& content) {
+/// Throws InputError "<where>.<key>: unknown key" for a key of `j` not in `allowed`.
+void requireKnownKeys(const nlohmann::json& j, const std::string& where,
+                      std::initializer_list<const char*> allowed) {
+  for (const auto& item : j.items()) {
+    if (std::none_of(allowed.begin(), allowed.end(),
+                     [&item](const char* key) { return item.key() == key; }))
+      throw InputError(where + item.key() + ": unknown key");
+  }
+}
+
+/// Throws InputError naming the setpoint and variable when `q` leaves the arm's ranges (a
+/// trajectory the arm could never have followed).
+void requireInRanges(const Arm& arm, const Configuration& q, const std::string& where) {
+  for (int i = 0; i < arm.sectionCount(); ++i) {
+    const SectionSpec& spec = arm.section(i);
+    for (const auto& [name, value, range] : {std::make_tuple("kappa", q.kappa[i], spec.kappa),
+                                             std::make_tuple("length", q.length[i], spec.length)}) {
+      if (!range.contains(value, 1e-9)) {
+        std::ostringstream message;
+        message << where << "." << name << "[" << i << "]: " << value
+                << " is outside the section's range [" << range.min << ", " << range.max << "]";
+        throw InputError(message.str());
+      }
+    }
+  }
+}
+
+void readTrajectoryJson(const std::string& path, const Arm& arm, ReportContent& content) {
+  const int sections = arm.sectionCount();
   const nlohmann::json j = parseJson(readText(path, "trajectory file"), path);
   if (!j.is_object() || !j.contains("points") || !j["points"].is_array()) {
     throw InputError(path + ": points: expected a list of timed setpoints");
+  }
+  // The keys `execute --trajectory` writes (hw/TrajectorySink.h), and nothing else.
+  requireKnownKeys(j, path + ": ", {"period", "duration", "waypoint_times", "points"});
+  if (j.contains("period") && !(finiteNumber(j["period"], path + ": period") > 0.0)) {
+    throw InputError(path + ": period: expected seconds > 0");
   }
   const nlohmann::json& points = j["points"];
   if (points.empty()) throw InputError(path + ": points: the trajectory has no setpoints");
@@ -108,12 +144,15 @@ void readTrajectoryJson(const std::string& path, int sections, ReportContent& co
     if (!p.is_object() || !p.contains("time") || !p.contains("kappa") || !p.contains("length")) {
       throw InputError(where + ": expected {\"time\", \"kappa\", \"length\", ...}");
     }
+    requireKnownKeys(p, where + ".",
+                     {"time", "kappa", "length", "phi", "kappa_rate", "length_rate", "phi_rate"});
     TimedConfiguration state;
     state.time = finiteNumber(p["time"], where + ".time");
     if (state.time < last) throw InputError(where + ".time: earlier than the setpoint before");
     last = state.time;
     state.q = Configuration(sectionValues(p["kappa"], where + ".kappa", sections),
                             sectionValues(p["length"], where + ".length", sections));
+    requireInRanges(arm, state.q, where);
     content.trajectory.push_back(state);
   }
   if (j.contains("waypoint_times")) {
@@ -214,10 +253,12 @@ int runView(const ViewOptions& o) {
   const nlohmann::json plan = parseJson(plan_text, o.plan);
   content.path = parseConfigurations(plan_text, o.plan, arm);
   if (content.path.empty()) throw InputError(o.plan + ": path: no configurations");
+  for (size_t k = 0; k < content.path.size(); ++k)
+    requireInRanges(arm, content.path[k], o.plan + ": path[" + std::to_string(k) + "]");
   readGrasp(plan, o.plan, content);
 
   if (!o.trajectory.empty()) {
-    readTrajectoryJson(o.trajectory, sections, content);
+    readTrajectoryJson(o.trajectory, arm, content);
   } else {
     // The same timing `execute` gives the path, from the scene's arm's rate limits.
     const Trajectory timed = TimeParameterizer(arm, o.ramp).parameterize(content.path, o.period);

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -91,4 +92,62 @@ TEST_CASE("options with a range say which option and value are out of it") {
   CHECK(runCli("fk --kappa 9 3.5 0 --length 0.3 0.3 0.4").err.find("--ignore-limits") !=
         std::string::npos);
   std::filesystem::remove(plan);
+}
+
+TEST_CASE("cgrasp view refuses trajectories and paths the arm could not have followed") {
+  const auto dir = std::filesystem::temp_directory_path() / "cgrasp_view_bad_input";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string plan = (dir / "plan.json").string(), traj = (dir / "traj.json").string();
+  REQUIRE(runCli("plan --scene " + kDemo + " --json > " + plan).code == 0);
+  REQUIRE(runCli("execute --scene " + kDemo + " --path " + plan + " --trajectory " + traj).code ==
+          0);
+  auto readAll = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream all;
+    all << in.rdbuf();
+    return all.str();
+  };
+  const std::string text = readAll(traj);
+  auto view = [&](const std::string& trajectory_text, const std::string& plan_file) {
+    const std::string t = (dir / "mutated.json").string();
+    std::ofstream(t) << trajectory_text;
+    return runCli("view --scene " + kDemo + " --plan " + plan_file + " --trajectory " + t +
+                  " --out " + (dir / "v.html").string());
+  };
+  // The trajectory execute wrote is shown.
+  CHECK(view(text, plan).code == 0);
+  struct Case {
+    std::string from, to, fragment;
+  };
+  const std::vector<Case> cases = {
+      {"{\"time\": 0,", "{\"colour\": 1, \"time\": 0,", "points[0].colour: unknown key"},
+      {"{\"period\": 0.01,", "{\"period\": -1, \"extra\": 2,", "extra: unknown key"},
+      {"{\"period\": 0.01,", "{\"period\": -1,", "period"},
+      {"{\"time\": 0, \"kappa\": [", "{\"time\": 0, \"kappa\": [50, ", "points[0].kappa[0]"}};
+  for (const auto& c : cases) {
+    INFO(c.to);
+    std::string mutated = text;
+    const auto at = mutated.find(c.from);
+    REQUIRE(at != std::string::npos);
+    mutated.replace(at, c.from.size(), c.to);
+    if (c.fragment == "points[0].kappa[0]") {
+      // Drop the first kappa value the insertion displaced, keeping three per point.
+      const auto comma = mutated.find(',', at + c.to.size());
+      mutated.erase(at + c.to.size(), comma + 1 - (at + c.to.size()));
+    }
+    const CliResult r = view(mutated, plan);
+    CHECK(r.code == 2);
+    CHECK(oneLine(r.err));
+    CHECK(r.err.find(c.fragment) != std::string::npos);
+  }
+  // A plan waypoint outside the ranges is refused as simulate and execute refuse it.
+  const std::string path_only = (dir / "path.json").string();
+  std::ofstream(path_only) << R"([{"kappa": [0.0, 3.5, 0.0], "length": [0.30, 0.30, 0.40]},
+    {"kappa": [50, 3.5, 0.0], "length": [0.30, 0.30, 0.40]}])";
+  const CliResult r = runCli("view --scene " + kDemo + " --plan " + path_only + " --out " +
+                             (dir / "w.html").string());
+  CHECK(r.code == 2);
+  CHECK(r.err.find("path[1].kappa[0]") != std::string::npos);
+  std::filesystem::remove_all(dir);
 }

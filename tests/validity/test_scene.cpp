@@ -176,6 +176,12 @@ TEST_CASE("bad scene files are one-line errors naming the file, key and value") 
         replaced("[[0.40, 0.55], [0.62, 0.58], [0.55, 0.80]]", "[[0.40, 0.55], [0.62, 0.58]]"),
         {"objects[0].polygon", "at least 3"});
   }
+  SECTION("a polygon too small to be an object") {
+    // Its extent is tiny too, so the relative zero-area test alone let it through.
+    requireError(replaced("[[0.40, 0.55], [0.62, 0.58], [0.55, 0.80]]",
+                          "[[0.0, 0.5], [1e-12, 0.5], [0.0, 0.500000000001]]"),
+                 {"objects[0].polygon", "degenerate"});
+  }
   SECTION("self-intersecting polygon") {
     requireError(replaced("[[0.40, 0.55], [0.62, 0.58], [0.55, 0.80]]",
                           "[[0.4, 0.5], [0.6, 0.7], [0.6, 0.5], [0.4, 0.7]]"),

@@ -247,6 +247,10 @@ const SceneObject& Scene::targetObject() const {
   return objects[static_cast<size_t>(i)];
 }
 
+namespace {
+constexpr double kMinPolygonArea = 1e-10;
+}  // namespace
+
 void validatePolygon(const std::vector<Eigen::Vector2d>& p, const std::string& name) {
   auto fail = [&](const std::string& key, const std::string& problem) {
     throw InputError(key + ": " + problem);
@@ -293,6 +297,11 @@ void validatePolygon(const std::vector<Eigen::Vector2d>& p, const std::string& n
   double extent = 0.0;
   for (const auto& v : p) extent = std::max(extent, (v - p[0]).norm());
   if (!(area > 1e-12 * extent * extent)) fail(key, "zero area");
+  // A sliver of 1e-25 m^2 is no object either, whatever its extent.
+  if (!(area >= kMinPolygonArea)) {
+    fail(key, "area " + num(area) + " m^2 is below " + num(kMinPolygonArea) +
+                  " m^2 (a 10 um square): a degenerate outline");
+  }
 }
 
 void validateScene(const Scene& scene) {
