@@ -67,10 +67,10 @@ void addArmSimCommand(CLI::App& app, int* result) {
   cmd->add_option("--start-length", o->start_length, "Start lengths (default: mid-range)")
       ->expected(1, kMaxSections);
   cmd->add_option("--tick", o->tick, "Controller tick, s")
-      ->check(CLI::Range(1e-4, 1.0))
+      ->check(rangeOf(1e-4, 1.0))
       ->capture_default_str();
   cmd->add_option("--watchdog", o->watchdog, "Hold after this long without a setpoint, s")
-      ->check(CLI::Range(1e-3, 60.0))
+      ->check(rangeOf(1e-3, 60.0))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print the counters as JSON");
   bind(cmd, result, [o]() { return runArmSim(*o); });

@@ -72,10 +72,14 @@ void addBenchCommand(CLI::App& app, int* result) {
       ->capture_default_str();
   cmd->add_option("--param", o->params,
                   "name=value for every planner that has it, or Planner.name=value");
-  cmd->add_option("--runs", o->runs, "Runs per planner and scene")->capture_default_str();
-  cmd->add_option("--time", o->time, "Time limit per run, seconds")->capture_default_str();
+  cmd->add_option("--runs", o->runs, "Runs per planner and scene")
+      ->check(rangeOf(1, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--time", o->time, "Time limit per run, seconds")
+      ->check(rangeOf(1e-6, 3600.0))
+      ->capture_default_str();
   cmd->add_option("--memory", o->memory, "Memory limit per run, MB")
-      ->check(CLI::Range(1.0, 1e6))
+      ->check(rangeOf(1.0, 1e6))
       ->capture_default_str();
   cmd->add_option("--shard", o->shard, "Slice I/N of the runs (merge logs afterwards)")
       ->capture_default_str();

@@ -75,7 +75,7 @@ void addCheckCommand(CLI::App& app, int* result) {
   cmd->add_option("--checker", o->checker, "exact (planar, reference) or fcl (capsules)")
       ->capture_default_str();
   cmd->add_option("--excess", o->excess, "Capsule excess over the tube for --checker fcl, m")
-      ->check(CLI::Range(1e-6, 0.05))
+      ->check(rangeOf(1e-6, 0.05))
       ->each([o](const std::string&) { o->excess_given = true; })
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print JSON");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -17,6 +18,22 @@ void bind(CLI::App* command, int* result, CommandBody body) {
 
 void printJson(const nlohmann::json& j, bool pretty) {
   std::cout << (pretty ? j.dump(2) : j.dump()) << '\n';
+}
+
+CLI::Validator rangeOf(double lo, double hi) {
+  std::ostringstream description;
+  description << "in [" << lo << ", " << hi << "]";
+  return CLI::Validator(
+      [lo, hi](const std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        const bool number = !text.empty() && end != text.c_str() && *end == '\0';
+        if (number && std::isfinite(v) && v >= lo && v <= hi) return std::string();
+        std::ostringstream message;
+        message << "expected a number in [" << lo << ", " << hi << "], got " << text;
+        return message.str();
+      },
+      description.str());
 }
 
 CLI::Validator seedValidator() {

@@ -29,6 +29,9 @@ void printJson(const nlohmann::json& j, bool pretty = false);
 /// A CLI11 check for a seed (an unsigned integer): names the option and the value, where
 /// CLI11 would wrap "-1" round to 2^64 - 1.
 CLI::Validator seedValidator();
+/// A CLI11 check that the value is a finite number in [lo, hi], naming option and value
+/// (CLI::Range lets NaN through: every comparison with it is false).
+CLI::Validator rangeOf(double lo, double hi);
 
 /// Requires every value to be finite; names the option and index on failure.
 void requireFinite(const std::vector<double>& values, const std::string& option);

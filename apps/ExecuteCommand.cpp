@@ -151,10 +151,10 @@ void addExecuteCommand(CLI::App& app, int* result) {
                   "Path: `cgrasp plan --json` output or a list of configurations")
       ->required();
   cmd->add_option("--period", o->period, "Control period, s")
-      ->check(CLI::Range(1e-3, 1.0))
+      ->check(rangeOf(1e-3, 1.0))
       ->capture_default_str();
   cmd->add_option("--ramp", o->ramp, "Seconds to reach a rate limit (sets accelerations)")
-      ->check(CLI::Range(1e-3, 60.0))
+      ->check(rangeOf(1e-3, 60.0))
       ->capture_default_str();
   cmd->add_option("--csv", o->csv, "Write the timed trajectory as CSV");
   cmd->add_option("--trajectory", o->trajectory_json, "Write the timed trajectory as JSON");
@@ -169,11 +169,11 @@ void addExecuteCommand(CLI::App& app, int* result) {
       ->expected(1, kMaxSections);
   cmd->add_option("--tracking-limit", o->follower.tracking_limit,
                   "Largest section-tip tracking error, m")
-      ->check(CLI::Range(1e-4, 1.0))
+      ->check(rangeOf(1e-4, 1.0))
       ->capture_default_str();
   cmd->add_option("--silence-timeout", o->follower.silence_timeout,
                   "Abort after this long without a STATE, s")
-      ->check(CLI::Range(1e-3, 60.0))
+      ->check(rangeOf(1e-3, 60.0))
       ->capture_default_str();
   cmd->add_flag("--no-verify", o->no_verify, "Send even if the path is not certified in the scene");
   cmd->add_flag("--json", o->json, "Print JSON");

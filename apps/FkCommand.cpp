@@ -63,7 +63,7 @@ void addFkCommand(CLI::App& app, int* result) {
   fk->add_option("--length", o->length, "Section lengths, m, base first")->required();
   fk->add_option("--phi", o->phi, "Section twists, rad (spatial arms)");
   fk->add_option("--samples", o->samples, "Points along each section instead of tips only")
-      ->check(CLI::Range(1, 100000));
+      ->check(rangeOf(1, 100000));
   fk->add_flag("--ignore-limits", o->ignore_limits, "Evaluate outside the arm's ranges");
   fk->add_flag("--json", o->json, "Print JSON");
   bind(fk, result, [o]() { return runFk(*o); });

@@ -335,7 +335,7 @@ void addGraspsCommand(CLI::App& app, int* result) {
       ->capture_default_str();
   cmd->add_option("--grid", o->grid,
                   "Cases 1-4: set-up starts from about G x G cells of (kappa1, s1)")
-      ->check(CLI::Range(1, kMaxGrid))
+      ->check(rangeOf(1, kMaxGrid))
       ->capture_default_str();
   cmd->add_option("--svg", o->svg, "Draw one panel per case into this SVG file");
   cmd->add_flag("--json", o->json, "Print JSON");

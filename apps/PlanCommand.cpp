@@ -121,7 +121,9 @@ void addPlanCommand(CLI::App& app, int* result) {
   plan->add_option("--scene", o->scene, "Scene file (CONVENTIONS.md §6)")->required();
   plan->add_option("--planner", o->planner, "Planner name (see cgrasp planners)")
       ->capture_default_str();
-  plan->add_option("--time", o->time, "Planning time limit, seconds")->capture_default_str();
+  plan->add_option("--time", o->time, "Planning time limit, seconds")
+      ->check(rangeOf(1e-6, 3600.0))
+      ->capture_default_str();
   plan->add_option("--seed", o->seed, "Random seed (OMPL's global seed)")
       ->check(CLI::Range(1LL, 4294967295LL));
   plan->add_option("--param", o->params, "Planner parameter name=value (repeatable)");

@@ -242,6 +242,7 @@ void addRunCommand(CLI::App& app, int* result) {
                   "Folder of frames seen while the arm moves, in name order, one per "
                   "--frame-period (the first is planned on unless --depth): replan on change");
   cmd->add_option("--frame-period", o->frame_period, "s between the frames of --frames")
+      ->check(rangeOf(1e-3, 60.0))
       ->capture_default_str();
   cmd->add_option("--camera", o->camera, "Camera file (docs/PERCEPTION.md)")->required();
   cmd->add_option("--arm", o->arm, "Built-in arm name or arm file")->capture_default_str();
@@ -257,9 +258,11 @@ void addRunCommand(CLI::App& app, int* result) {
   cmd->add_option("--margin", o->margin, "Obstacles' outlines are grown by this much, m")
       ->capture_default_str();
   cmd->add_option("--delay", o->delay, "Wait at the grasp before lifting, s")
-      ->check(CLI::Range(0.0, 600.0))
+      ->check(rangeOf(0.0, 600.0))
       ->capture_default_str();
-  cmd->add_option("--time", o->time, "Planning time limit, s")->capture_default_str();
+  cmd->add_option("--time", o->time, "Planning time limit, s")
+      ->check(rangeOf(1e-6, 3600.0))
+      ->capture_default_str();
   cmd->add_flag("--sim", o->sim, "Execute on the in-process simulated arm (simulated time)");
   cmd->add_flag("--physics", o->physics, "Execute, wait and lift in physics (MuJoCo)");
   cmd->add_option("--udp", o->udp, "Execute on the arm whose controller listens at HOST:PORT");

@@ -95,24 +95,24 @@ void addSimulateCommand(CLI::App& app, int* result) {
                   "Path: `cgrasp plan --json` output or a list of configurations")
       ->required();
   cmd->add_option("--delay", o->sim.delay, "Wait between reaching and lifting, s")
-      ->check(CLI::Range(0.0, 600.0))
+      ->check(rangeOf(0.0, 600.0))
       ->capture_default_str();
   cmd->add_option("--lift", o->sim.lift, "Height to lift, m")
-      ->check(CLI::Range(1e-4, 1.0))
+      ->check(rangeOf(1e-4, 1.0))
       ->capture_default_str();
   cmd->add_option("--grip", o->sim.grip,
                   "How far the wrapping section's circle closes during the wait, m")
-      ->check(CLI::Range(0.0, 0.1))
+      ->check(rangeOf(0.0, 0.1))
       ->capture_default_str();
   cmd->add_option("--grip-force", o->sim.grip_force_limit,
                   "The wrap stops closing once it presses the target this hard, N")
-      ->check(CLI::Range(0.0, 1e4))
+      ->check(rangeOf(0.0, 1e4))
       ->capture_default_str();
   cmd->add_option("--links", o->sim.physics.links_per_section, "Rigid links per section")
-      ->check(CLI::Range(1, 100))
+      ->check(rangeOf(1, 100))
       ->capture_default_str();
   cmd->add_option("--timestep", o->sim.physics.timestep, "Physics time step, s")
-      ->check(CLI::Range(1e-4, 0.02))
+      ->check(rangeOf(1e-4, 0.02))
       ->capture_default_str();
   cmd->add_option("--svg", o->svg, "Draw the arm and objects at the key moments (SVG)");
   cmd->add_option("--plot", o->plot, "Plot height, slip and grip force over time (PNG)");

@@ -15,6 +15,7 @@
 #include "CliSupport.h"
 #include "HtmlReport.h"
 #include "cgrasp/common/InputError.h"
+#include "cgrasp/common/InputFile.h"
 #include "cgrasp/hw/TimeParameterization.h"
 #include "cgrasp/hw/TrajectoryFollower.h"
 #include "cgrasp/kinematics/ConfigurationFile.h"
@@ -29,14 +30,15 @@ struct ViewOptions {
 };
 
 std::string readText(const std::string& path, const char* what) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open " + what);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return readInputFile(path, what);
 }
 
 nlohmann::json parseJson(const std::string& text, const std::string& path) {
+  // nlohmann's lexer ends the input at a NUL byte: what follows would pass unread.
+  if (text.find('\0') != std::string::npos) {
+    throw InputError(path + ": malformed JSON: a NUL byte at offset " +
+                     std::to_string(text.find('\0')));
+  }
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
@@ -314,10 +316,10 @@ void addViewCommand(CLI::App& app, int* result) {
   cmd->add_option("--out", o->out, "The HTML page to write")->required();
   cmd->add_option("--title", o->title, "The page's title");
   cmd->add_option("--period", o->period, "Without --trajectory: control period, s")
-      ->check(CLI::Range(1e-3, 1.0))
+      ->check(rangeOf(1e-3, 1.0))
       ->capture_default_str();
   cmd->add_option("--ramp", o->ramp, "Without --trajectory: seconds to reach a rate limit")
-      ->check(CLI::Range(1e-3, 60.0))
+      ->check(rangeOf(1e-3, 60.0))
       ->capture_default_str();
   bind(cmd, result, [o]() { return runView(*o); });
 }

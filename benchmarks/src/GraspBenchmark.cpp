@@ -117,7 +117,9 @@ std::vector<std::string> runGraspBenchmark(const GraspBenchmarkRequest& request)
       throw InputError(file + ": its log " + log +
                        " is another scene's too (scenes need distinct file names)");
     }
+    const bool existed = std::filesystem::exists(log);
     if (!std::ofstream(log, std::ios::app)) throw InputError(log + ": cannot write benchmark log");
+    if (!existed) std::filesystem::remove(log);  // the probe leaves nothing behind
     log_names.push_back(log);
   }
   // Runs of this shard: r = index, index + count, ... below runs.

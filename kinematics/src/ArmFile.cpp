@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cgrasp/common/InputError.h"
+#include "cgrasp/common/InputFile.h"
 #include "cgrasp/common/detail/YamlReader.h"
 
 namespace cgrasp {
@@ -158,13 +159,7 @@ Arm loadArm(const std::string& name_or_path) {
   for (const auto& name : builtinArmNames()) {
     if (name == name_or_path) return parseArm(builtinArmYaml(name), name);
   }
-  std::ifstream in(name_or_path);
-  if (!in) {
-    throw InputError(name_or_path + ": cannot open arm file (built-in arms: octarm)");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseArm(text.str(), name_or_path);
+  return parseArm(readInputFile(name_or_path, "arm file (built-in arms: octarm)"), name_or_path);
 }
 
 }  // namespace cgrasp

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cgrasp/common/InputError.h"
+#include "cgrasp/common/InputFile.h"
 
 namespace cgrasp {
 
@@ -36,6 +37,11 @@ std::vector<double> numberList(const nlohmann::json& j, const std::string& where
 
 std::vector<Configuration> parseConfigurations(const std::string& text, const std::string& path,
                                                const Arm& arm) {
+  // nlohmann's lexer ends the input at a NUL byte: what follows would pass unread.
+  if (text.find('\0') != std::string::npos) {
+    throw InputError(path + ": malformed JSON: a NUL byte at offset " +
+                     std::to_string(text.find('\0')));
+  }
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
@@ -79,11 +85,7 @@ std::vector<Configuration> parseConfigurations(const std::string& text, const st
 }
 
 std::vector<Configuration> readConfigurations(const std::string& path, const Arm& arm) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open configurations file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseConfigurations(text.str(), path, arm);
+  return parseConfigurations(readInputFile(path, "configurations file"), path, arm);
 }
 
 }  // namespace cgrasp

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cgrasp/common/InputError.h"
+#include "cgrasp/common/InputFile.h"
 #include "cgrasp/common/detail/YamlReader.h"
 #include "cgrasp/perception/CameraInfo.h"
 
@@ -214,11 +215,8 @@ void validateCamera(const CameraModel& c) {
 }
 
 CameraModel loadCamera(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open camera file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseCamera(text.str(), path, std::filesystem::path(path).parent_path().string());
+  return parseCamera(readInputFile(path, "camera file"), path,
+                     std::filesystem::path(path).parent_path().string());
 }
 
 CameraModel parseCamera(const std::string& yaml_text, const std::string& source,

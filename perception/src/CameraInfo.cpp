@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cgrasp/common/InputError.h"
+#include "cgrasp/common/InputFile.h"
 #include "cgrasp/common/detail/YamlReader.h"
 
 namespace cgrasp::perception {
@@ -112,11 +113,7 @@ class CameraInfoParser : private detail::YamlReader {
 }  // namespace
 
 CameraInfo loadCameraInfo(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open camera_info file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseCameraInfo(text.str(), path);
+  return parseCameraInfo(readInputFile(path, "camera_info file"), path);
 }
 
 CameraInfo parseCameraInfo(const std::string& yaml_text, const std::string& source) {

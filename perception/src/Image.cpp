@@ -9,6 +9,7 @@
 
 #include "PngCodec.h"
 #include "cgrasp/common/InputError.h"
+#include "cgrasp/common/InputFile.h"
 
 namespace cgrasp::perception {
 
@@ -19,11 +20,7 @@ namespace {
 }
 
 std::string readFile(const std::string& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, std::string("cannot open ") + what);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
+  return readInputFile(path, what);
 }
 
 void writeFile(const std::string& path, const std::string& bytes) {

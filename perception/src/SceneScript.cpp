@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cgrasp/common/InputError.h"
+#include "cgrasp/common/InputFile.h"
 #include "cgrasp/common/detail/YamlReader.h"
 
 namespace cgrasp::perception {
@@ -33,16 +34,13 @@ int SceneScript::frameCount() const {
 }
 
 SceneScript loadSceneScript(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open scene script");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = readInputFile(path, "scene script");
   const detail::YamlReader r(path);
   const std::filesystem::path base = std::filesystem::path(path).has_parent_path()
                                          ? std::filesystem::path(path).parent_path()
                                          : std::filesystem::path(".");
   return r.guarded([&] {
-    const YAML::Node root = r.load(text.str());
+    const YAML::Node root = r.load(text);
     if (!root.IsMap()) r.fail("", "expected a map with scene, period, duration and moves");
     r.checkKeys(root, "", {"scene", "period", "duration", "moves"});
     const std::string scene_path = r.scalar(r.required(root, "scene", ""), "scene");

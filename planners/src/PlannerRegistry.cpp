@@ -232,7 +232,9 @@ PlannerParameters parsePlannerParameters(const std::vector<std::string>& assignm
     if (eq == std::string::npos || eq == 0 || eq + 1 == a.size()) {
       throw InputError("--param '" + a + "': expected name=value");
     }
-    out[a.substr(0, eq)] = a.substr(eq + 1);
+    if (!out.emplace(a.substr(0, eq), a.substr(eq + 1)).second) {
+      throw InputError("--param " + a.substr(0, eq) + ": given twice");
+    }
   }
   return out;
 }

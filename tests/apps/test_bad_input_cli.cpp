@@ -151,3 +151,53 @@ TEST_CASE("cgrasp view refuses trajectories and paths the arm could not have fol
   CHECK(r.err.find("path[1].kappa[0]") != std::string::npos);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("endless inputs, NaN limits, runaway times and repeated parameters are exit 2") {
+  const std::string plan =
+      (std::filesystem::temp_directory_path() / "cgrasp_bad_plan2.json").string();
+  REQUIRE(runCli("plan --scene " + kDemo + " --json > " + plan).code == 0);
+  // A plan with garbage after a NUL byte: nlohmann's lexer stopped at the NUL.
+  const std::string nul =
+      (std::filesystem::temp_directory_path() / "cgrasp_bad_plan_nul.json").string();
+  {
+    std::ifstream in(plan);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::ofstream(nul, std::ios::binary) << text.str() << std::string(1, '\0') << "{{{garbage";
+  }
+  const std::string camera = std::string(CGRASP_SOURCE_DIR) + "/data/cameras/kinect_overhead.yaml";
+  // Refused runs write no log: a stale one from an earlier run must not decide that.
+  const std::string never =
+      (std::filesystem::temp_directory_path() / "cgrasp_never_written.log").string();
+  std::filesystem::remove(never);
+  struct Case {
+    std::string args, fragment;
+  };
+  const std::vector<Case> cases = {
+      // Each of these ran until killed.
+      {"check --scene " + kDemo + " --configs /dev/zero --json", "larger than 64 MiB"},
+      {"fk --arm /dev/zero --kappa 0 3.5 0 --length 0.3 0.3 0.4", "larger than 64 MiB"},
+      {"detect --depth /dev/zero --camera " + camera + " --json", "larger than 64 MiB"},
+      {"plan --scene " + kDemo + " --planner RRTstar --time 1e9 --json", "--time"},
+      {"bench --scene " + kDemo + " --runs 1000000000 --time 0.01 --log " + never, "--runs"},
+      // NaN passed CLI11's range checks, every comparison with it being false.
+      {"execute --scene " + kDemo + " --path " + plan + " --sim --silence-timeout nan",
+       "--silence-timeout"},
+      {"bench --scene " + kDemo + " --memory nan --log " + never, "--memory"},
+      {"simulate --scene " + kDemo + " --path " + plan + " --delay nan", "--delay"},
+      // --time 1e10 overflowed into an instant timeout (exit 1).
+      {"plan --scene " + kDemo + " --time 1e10 --json", "--time"},
+      {"execute --scene " + kDemo + " --path " + nul + " --sim --fast", "NUL byte"},
+      {"plan --scene " + kDemo + " --param range=1 --param range=2 --json", "given twice"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.args);
+    const CliResult r = runCli(c.args, 60);
+    CHECK(r.code == 2);
+    CHECK(oneLine(r.err));
+    CHECK(r.err.find(c.fragment) != std::string::npos);
+  }
+  CHECK_FALSE(std::filesystem::exists(never));
+  std::filesystem::remove(plan);
+  std::filesystem::remove(nul);
+}

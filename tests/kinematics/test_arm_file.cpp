@@ -1,8 +1,10 @@
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "cgrasp/common/InputError.h"
+#include "cgrasp/common/InputFile.h"
 #include "cgrasp/kinematics/ArmFile.h"
 
 using namespace cgrasp;
@@ -103,6 +105,17 @@ TEST_CASE("bad arm files are one-line errors naming file, key and value") {
       parseArm("sections:\n  - {kappa: [0, 1], length: [0.2, 0.4], radius: 0.03, "
                "bending_stiffness: 40, mass: 1.2}\n",
                "arm.yaml"));
+}
+
+TEST_CASE("input files are read whole, within a bound") {
+  const std::string path = std::filesystem::temp_directory_path() / "cgrasp_bounded_read.txt";
+  std::ofstream(path, std::ios::binary) << std::string(100, 'x') << '\0' << "tail";
+  CHECK(readInputFile(path, "test file", 200) == std::string(100, 'x') + '\0' + "tail");
+  CHECK_THROWS_WITH(readInputFile(path, "test file", 50),
+                    Contains(path) && Contains("test file is larger than"));
+  CHECK_THROWS_WITH(readInputFile(path + ".missing", "test file"),
+                    Contains(".missing: cannot open test file"));
+  std::filesystem::remove(path);
 }
 
 TEST_CASE("a missing arm file names the path") {

@@ -130,6 +130,7 @@ TEST_CASE("run --frames replans on the frames render-depth --script wrote") {
                                  kStart + " --wrap 0.8 --squeeze 0.01 --sim --json",
                              300);
   INFO(r.err);
+  INFO(r.out);  // the status and its reason, when it is not grasped
   REQUIRE(r.code == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["status"] == "grasped");

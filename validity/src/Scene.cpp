@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cgrasp/common/InputError.h"
+#include "cgrasp/common/InputFile.h"
 #include "cgrasp/common/detail/YamlReader.h"
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/kinematics/PlanarPrimitives.h"
@@ -400,12 +401,9 @@ void validateScene(const Scene& scene) {
 }
 
 Scene loadScene(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open scene file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = readInputFile(path, "scene file");
   const std::filesystem::path p(path);
-  return parseScene(text.str(), path, p.has_parent_path() ? p.parent_path().string() : ".");
+  return parseScene(text, path, p.has_parent_path() ? p.parent_path().string() : ".");
 }
 
 Scene parseScene(const std::string& yaml_text, const std::string& source,
