@@ -2,6 +2,7 @@
 // in, the target detected, grasped along a certified path on the chosen arm, lifted where
 // the back end can, with Table II's times.
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -32,6 +33,7 @@ struct RunOptions {
   std::vector<double> start_kappa, start_length;
   double wrap = 1.0, squeeze = 0.0, margin = 0.01, delay = 1.0, time = 1.0;
   bool sim = false, physics = false, json = false;
+  long long seed = -1;
   FollowerOptions follower;
   std::string report;
 };
@@ -140,6 +142,7 @@ std::vector<std::string> frameFiles(const std::string& dir) {
 
 /// The --report page: what was detected, planned in, planned and executed.
 int runRun(const RunOptions& o) {
+  if (o.seed >= 0) ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o.seed));
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const int backends = (o.sim ? 1 : 0) + (o.physics ? 1 : 0) + (o.udp.empty() ? 0 : 1);
   if (backends != 1) throw InputError("choose one arm: --sim, --physics or --udp HOST:PORT");
@@ -263,6 +266,9 @@ void addRunCommand(CLI::App& app, int* result) {
   cmd->add_option("--time", o->time, "Planning time limit, s")
       ->check(rangeOf(1e-6, 3600.0))
       ->capture_default_str();
+  // Planning draws random numbers: a seed makes a run repeatable (tests, bug reports).
+  cmd->add_option("--seed", o->seed, "Random seed (OMPL's global seed), as for plan")
+      ->check(CLI::Range(1LL, 4294967295LL));
   cmd->add_flag("--sim", o->sim, "Execute on the in-process simulated arm (simulated time)");
   cmd->add_flag("--physics", o->physics, "Execute, wait and lift in physics (MuJoCo)");
   cmd->add_option("--udp", o->udp, "Execute on the arm whose controller listens at HOST:PORT");

@@ -127,7 +127,7 @@ TEST_CASE("run --frames replans on the frames render-depth --script wrote") {
   REQUIRE(rendered.code == 0);
   REQUIRE(nlohmann::json::parse(rendered.out)["frames"] == 97);
   const CliResult r = runCli("run --frames " + frames + " --frame-period 0.25 --camera " + kCamera +
-                                 kStart + " --wrap 0.8 --squeeze 0.01 --sim --json",
+                                 kStart + " --wrap 0.8 --squeeze 0.01 --sim --seed 1 --json",
                              300);
   INFO(r.err);
   INFO(r.out);  // the status and its reason, when it is not grasped
