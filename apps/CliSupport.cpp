@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -18,6 +19,19 @@ void bind(CLI::App* command, int* result, CommandBody body) {
 
 void printJson(const nlohmann::json& j, bool pretty) {
   std::cout << (pretty ? j.dump(2) : j.dump()) << '\n';
+}
+
+void requireDistinctOutput(const std::string& option, const std::string& output,
+                           const std::vector<std::pair<std::string, std::string>>& inputs) {
+  if (output.empty()) return;
+  std::error_code ec;
+  for (const auto& [what, input] : inputs) {
+    if (input.empty()) continue;
+    if (std::filesystem::equivalent(output, input, ec) && !ec) {
+      throw InputError(option + ": " + output + " is also the " + what +
+                       " it reads; write it elsewhere");
+    }
+  }
 }
 
 CLI::Validator rangeOf(double lo, double hi) {

@@ -31,6 +31,7 @@ struct PlanOptions {
 };
 
 int runPlan(const PlanOptions& o) {
+  requireDistinctOutput("--svg", o.svg, {{"scene", o.scene}});
   if (o.seed >= 0) ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o.seed));
   if (!(o.time > 0.0) || !std::isfinite(o.time)) {
     throw InputError("--time: expected a positive number of seconds, got " +

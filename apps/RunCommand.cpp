@@ -142,6 +142,9 @@ std::vector<std::string> frameFiles(const std::string& dir) {
 
 /// The --report page: what was detected, planned in, planned and executed.
 int runRun(const RunOptions& o) {
+  for (const auto& [option, output] :
+       {std::pair<std::string, std::string>{"--report", o.report}, {"--scene-out", o.scene_out}})
+    requireDistinctOutput(option, output, {{"depth image", o.depth}, {"camera file", o.camera}});
   if (o.seed >= 0) ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o.seed));
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const int backends = (o.sim ? 1 : 0) + (o.physics ? 1 : 0) + (o.udp.empty() ? 0 : 1);

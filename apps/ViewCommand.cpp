@@ -245,6 +245,11 @@ std::string fixed(double value, int digits, const char* unit) {
 }
 
 int runView(const ViewOptions& o) {
+  requireDistinctOutput("--out", o.out,
+                        {{"scene", o.scene},
+                         {"plan", o.plan},
+                         {"trajectory", o.trajectory},
+                         {"measured states", o.measured}});
   requireOption(o.period, o.period > 0.0, "--period", "expected seconds > 0");
   requireOption(o.ramp, o.ramp > 0.0, "--ramp", "expected seconds > 0");
   ReportContent content(loadScene(o.scene));

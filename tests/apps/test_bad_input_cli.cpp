@@ -201,3 +201,29 @@ TEST_CASE("endless inputs, NaN limits, runaway times and repeated parameters are
   std::filesystem::remove(plan);
   std::filesystem::remove(nul);
 }
+
+TEST_CASE("an output written over one of the command's own inputs is refused") {
+  const auto dir = std::filesystem::temp_directory_path() / "cgrasp_output_over_input";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string scene = (dir / "s.yaml").string(), plan = (dir / "p.json").string();
+  std::filesystem::copy_file(kDemo, scene);
+  REQUIRE(runCli("plan --scene " + scene + " --json > " + plan).code == 0);
+  const auto before = std::filesystem::file_size(plan);
+  // Each of these once replaced its input (the plan by HTML or a trajectory) and exited 0.
+  for (const std::string& bad : std::vector<std::string>{
+           "view --scene " + scene + " --plan " + plan + " --out " + plan,
+           "view --scene " + scene + " --plan " + plan + " --out " + scene,
+           "execute --scene " + scene + " --path " + plan + " --sim --fast --trajectory " + plan,
+           "simulate --scene " + scene + " --path " + plan + " --svg " + plan}) {
+    INFO(bad);
+    const CliResult r = runCli(bad);
+    CHECK(r.code == 2);
+    CHECK(oneLine(r.err));
+    CHECK(r.err.find("write it elsewhere") != std::string::npos);
+  }
+  CHECK(std::filesystem::file_size(plan) == before);
+  CHECK(runCli("view --scene " + scene + " --plan " + plan + " --out " + (dir / "v.html").string())
+            .code == 0);
+  std::filesystem::remove_all(dir);
+}
