@@ -22,8 +22,7 @@ namespace {
 constexpr unsigned int kMaxGoalSamples = 1024;
 }  // namespace
 
-GraspConnect::GraspConnect(const ob::SpaceInformationPtr& si)
-    : ob::Planner(si, "GraspConnect"), search_(std::make_shared<og::RRTConnect>(si)) {
+GraspConnect::GraspConnect(const ob::SpaceInformationPtr& si) : ob::Planner(si, "GraspConnect") {
   specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
   specs_.directed = true;
   declareParam<unsigned int>("direct_attempts", this, &GraspConnect::setDirectAttempts,
@@ -54,21 +53,22 @@ GraspConnect::~GraspConnect() {
 
 void GraspConnect::setProblemDefinition(const ob::ProblemDefinitionPtr& pdef) {
   ob::Planner::setProblemDefinition(pdef);
-  search_->setProblemDefinition(pdef);
+  if (search_) search_->setProblemDefinition(pdef);
 }
 
 void GraspConnect::setup() {
   ob::Planner::setup();
   continuum_ = dynamic_cast<const ContinuumStateSpace*>(si_->getStateSpace().get());
   sampler_ = si_->allocStateSampler();
-  if (range_ > 0.0) search_->setRange(range_);
-  search_->setName(getName() + ".search");
-  search_->setup();
+  // The search phase's RRT-Connect is made when a plan first needs it (search()): most
+  // plans end in the direct phase, and its set-up (range, two nearest-neighbour trees)
+  // would be a tenth of their planning time.
+  search_.reset();
 }
 
 void GraspConnect::clear() {
   ob::Planner::clear();
-  search_->clear();
+  if (search_) search_->clear();
   freeGoals();
   last_phase_ = 0;
 }
@@ -203,6 +203,12 @@ ob::PlannerStatus GraspConnect::search(const ob::State* start,
   auto problem = std::make_shared<ob::ProblemDefinition>(si_);
   problem->addStartState(start);
   problem->setGoal(roots);
+  if (!search_) {
+    search_ = std::make_shared<og::RRTConnect>(si_);
+    if (range_ > 0.0) search_->setRange(range_);
+    search_->setName(getName() + ".search");
+    search_->setup();
+  }
   search_->clear();
   search_->setProblemDefinition(problem);
   const ob::PlannerStatus status = search_->solve(ptc);
@@ -315,7 +321,7 @@ ob::PlannerStatus GraspConnect::solve(const ob::PlannerTerminationCondition& ptc
 
 void GraspConnect::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
-  search_->getPlannerData(data);
+  if (search_) search_->getPlannerData(data);
 }
 
 }  // namespace cgrasp

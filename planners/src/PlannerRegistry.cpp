@@ -40,6 +40,7 @@
 #include <cstdlib>
 #include <exception>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -54,9 +55,8 @@ namespace ob = ompl::base;
 
 namespace {
 template <class P>
-PlannerAllocator stock() {
-  return
-      [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr { return std::make_shared<P>(si); };
+ob::PlannerPtr stock(const ob::SpaceInformationPtr& si) {
+  return std::make_shared<P>(si);
 }
 
 // BIT* and ABIT* of OMPL 1.5.2 prune the start and the goal of a direct start-goal solution
@@ -65,12 +65,71 @@ PlannerAllocator stock() {
 // Grasp problems have both, so graph pruning starts off here; `--param use_graph_pruning=1` turns
 // it on.
 template <class P>
-PlannerAllocator informedTree() {
-  return [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr {
-    auto planner = std::make_shared<P>(si);
-    planner->setPruning(false);
-    return planner;
-  };
+ob::PlannerPtr informedTree(const ob::SpaceInformationPtr& si) {
+  auto planner = std::make_shared<P>(si);
+  planner->setPruning(false);
+  return planner;
+}
+
+/// The built-in planners: a constant table rather than a map of std::function, so that a
+/// process that plans once does not build forty allocators to use one.
+struct BuiltIn {
+  const char* name;
+  ob::PlannerPtr (*make)(const ob::SpaceInformationPtr&);
+};
+
+// Stock planners that need only a SpaceInformation. Left out: CForest (wraps other
+// planners), QRRT (needs a sequence of spaces), TSRRT (a task space), VFRRT (a vector
+// field), XXL (a decomposition), the experience planners (a database), and pSBL: OMPL
+// 1.5.2's pSBL plans only to a single GoalState ("Unknown type of goal" with any goal
+// region), so it could never solve a grasp problem.
+constexpr BuiltIn kBuiltIns[] = {
+    {"RRTConnect", stock<og::RRTConnect>},
+    {"RRT", stock<og::RRT>},
+    {"RRTstar", stock<og::RRTstar>},
+    {"InformedRRTstar", stock<og::InformedRRTstar>},
+    {"SORRTstar", stock<og::SORRTstar>},
+    {"RRTsharp", stock<og::RRTsharp>},
+    {"RRTXstatic", stock<og::RRTXstatic>},
+    {"LBTRRT", stock<og::LBTRRT>},
+    {"LazyLBTRRT", stock<og::LazyLBTRRT>},
+    {"LazyRRT", stock<og::LazyRRT>},
+    {"TRRT", stock<og::TRRT>},
+    {"BiTRRT", stock<og::BiTRRT>},
+    {"pRRT", stock<og::pRRT>},
+    {"BITstar", informedTree<og::BITstar>},
+    {"ABITstar", informedTree<og::ABITstar>},
+    {"AITstar", stock<og::AITstar>},
+    {"PRM", stock<og::PRM>},
+    {"PRMstar", stock<og::PRMstar>},
+    {"LazyPRM", stock<og::LazyPRM>},
+    {"LazyPRMstar", stock<og::LazyPRMstar>},
+    {"SPARS", stock<og::SPARS>},
+    {"SPARStwo", stock<og::SPARStwo>},
+    {"FMT", stock<og::FMT>},
+    {"BFMT", stock<og::BFMT>},
+    {"KPIECE1", stock<og::KPIECE1>},
+    {"BKPIECE1", stock<og::BKPIECE1>},
+    {"LBKPIECE1", stock<og::LBKPIECE1>},
+    {"EST", stock<og::EST>},
+    {"BiEST", stock<og::BiEST>},
+    {"ProjEST", stock<og::ProjEST>},
+    {"SBL", stock<og::SBL>},
+    {"STRIDE", stock<og::STRIDE>},
+    {"PDST", stock<og::PDST>},
+    {"SST", stock<og::SST>},
+    {"RLRT", stock<og::RLRT>},
+    {"BiRLRT", stock<og::BiRLRT>},
+    // cgrasp's planners.
+    {"RAMP", stock<RAMP>},
+    {"GraspConnect", stock<GraspConnect>},
+};
+
+const BuiltIn* builtIn(const std::string& name) {
+  for (const BuiltIn& b : kBuiltIns) {
+    if (name == b.name) return &b;
+  }
+  return nullptr;
 }
 
 std::string join(const std::vector<std::string>& names) {
@@ -79,53 +138,6 @@ std::string join(const std::vector<std::string>& names) {
   return os.str();
 }
 }  // namespace
-
-PlannerRegistry::PlannerRegistry() {
-  // Stock planners that need only a SpaceInformation. Left out: CForest (wraps other
-  // planners), QRRT (needs a sequence of spaces), TSRRT (a task space), VFRRT (a vector
-  // field), XXL (a decomposition), and the experience planners (a database).
-  add("RRTConnect", stock<og::RRTConnect>());
-  add("RRT", stock<og::RRT>());
-  add("RRTstar", stock<og::RRTstar>());
-  add("InformedRRTstar", stock<og::InformedRRTstar>());
-  add("SORRTstar", stock<og::SORRTstar>());
-  add("RRTsharp", stock<og::RRTsharp>());
-  add("RRTXstatic", stock<og::RRTXstatic>());
-  add("LBTRRT", stock<og::LBTRRT>());
-  add("LazyLBTRRT", stock<og::LazyLBTRRT>());
-  add("LazyRRT", stock<og::LazyRRT>());
-  add("TRRT", stock<og::TRRT>());
-  add("BiTRRT", stock<og::BiTRRT>());
-  add("pRRT", stock<og::pRRT>());
-  add("BITstar", informedTree<og::BITstar>());
-  add("ABITstar", informedTree<og::ABITstar>());
-  add("AITstar", stock<og::AITstar>());
-  add("PRM", stock<og::PRM>());
-  add("PRMstar", stock<og::PRMstar>());
-  add("LazyPRM", stock<og::LazyPRM>());
-  add("LazyPRMstar", stock<og::LazyPRMstar>());
-  add("SPARS", stock<og::SPARS>());
-  add("SPARStwo", stock<og::SPARStwo>());
-  add("FMT", stock<og::FMT>());
-  add("BFMT", stock<og::BFMT>());
-  add("KPIECE1", stock<og::KPIECE1>());
-  add("BKPIECE1", stock<og::BKPIECE1>());
-  add("LBKPIECE1", stock<og::LBKPIECE1>());
-  add("EST", stock<og::EST>());
-  add("BiEST", stock<og::BiEST>());
-  add("ProjEST", stock<og::ProjEST>());
-  add("SBL", stock<og::SBL>());
-  // Not pSBL: OMPL 1.5.2's pSBL plans only to a single GoalState ("Unknown type of goal"
-  // with any goal region), so it could never solve a grasp problem.
-  add("STRIDE", stock<og::STRIDE>());
-  add("PDST", stock<og::PDST>());
-  add("SST", stock<og::SST>());
-  add("RLRT", stock<og::RLRT>());
-  add("BiRLRT", stock<og::BiRLRT>());
-  // cgrasp's planners.
-  add("RAMP", stock<RAMP>());
-  add("GraspConnect", stock<GraspConnect>());
-}
 
 PlannerRegistry& PlannerRegistry::instance() {
   static PlannerRegistry registry;
@@ -136,19 +148,26 @@ void PlannerRegistry::add(const std::string& name, PlannerAllocator allocator) {
   allocators_[name] = std::move(allocator);
 }
 
+bool PlannerRegistry::contains(const std::string& name) const {
+  return allocators_.count(name) > 0 || builtIn(name) != nullptr;
+}
+
 std::vector<std::string> PlannerRegistry::names() const {
-  std::vector<std::string> out;
-  for (const auto& entry : allocators_) out.push_back(entry.first);
-  return out;
+  std::set<std::string> out;
+  for (const BuiltIn& b : kBuiltIns) out.insert(b.name);
+  for (const auto& entry : allocators_) out.insert(entry.first);
+  return {out.begin(), out.end()};
 }
 
 ob::PlannerPtr PlannerRegistry::allocate(const std::string& name, const ob::SpaceInformationPtr& si,
                                          const PlannerParameters& parameters) const {
+  // A planner added under a built-in name replaces it.
   const auto it = allocators_.find(name);
-  if (it == allocators_.end()) {
+  const BuiltIn* stock_planner = it == allocators_.end() ? builtIn(name) : nullptr;
+  if (it == allocators_.end() && stock_planner == nullptr) {
     throw InputError("unknown planner '" + name + "' (known: " + join(names()) + ")");
   }
-  ob::PlannerPtr planner = it->second(si);
+  ob::PlannerPtr planner = stock_planner ? stock_planner->make(si) : it->second(si);
   // Benchmark logs and Planner Arena key on the name: make it the one the user asked for
   // (OMPL's own "RRT#" is registered as RRTsharp).
   planner->setName(name);

@@ -1,3 +1,4 @@
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
@@ -117,6 +118,39 @@ TEST_CASE("GraspConnect tucks, approaches and wraps past the obstacles of operat
   CHECK(path[1].length[2] == scene.arm.section(2).length.min);
   CHECK(denselyValid(scene, path));
   CHECK(problem.goal()->isSatisfied(ss->getSolutionPath().getStates().back()));
+}
+
+TEST_CASE("GraspConnect's search phase plans where the direct and via phases are off") {
+  // The search's RRT-Connect is made only when a plan first reaches that phase; a planner
+  // reused for a second problem keeps it, cleared.
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  ompl::RNG::setSeed(7);
+  const Scene scene = loadScene(kScenes + "op2_avoid_two.yaml");
+  GraspProblem problem(scene);
+  REQUIRE(problem.feasible());
+  const auto& ss = problem.simpleSetup();
+  auto planner = std::make_shared<GraspConnect>(ss->getSpaceInformation());
+  planner->setDirectAttempts(0);
+  planner->setViaAttempts(0);
+  ss->setPlanner(planner);
+  for (int round = 0; round < 2; ++round) {
+    INFO("round " << round);
+    ss->clear();
+    REQUIRE(ss->solve(5.0) == ompl::base::PlannerStatus::EXACT_SOLUTION);
+    CHECK(planner->lastPhase() == 3);
+    ompl::base::PlannerData data(ss->getSpaceInformation());
+    planner->getPlannerData(data);
+    CHECK(data.numVertices() > 2);  // the search trees
+    std::vector<Configuration> path;
+    for (const ompl::base::State* s : ss->getSolutionPath().getStates()) {
+      path.push_back(problem.space()->configuration(s));
+    }
+    CHECK((path.front().kappa - scene.start.kappa).norm() +
+              (path.front().length - scene.start.length).norm() <
+          1e-9);
+    CHECK(denselyValid(scene, path));
+    CHECK(problem.goal()->isSatisfied(ss->getSolutionPath().getStates().back()));
+  }
 }
 
 TEST_CASE("generated clutter scenes are feasible by construction and get planned") {

@@ -1,4 +1,8 @@
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+
+#include <algorithm>
 #include <array>
 #include <catch2/catch.hpp>
 #include <vector>
@@ -30,6 +34,39 @@ TEST_CASE("the registry allocates every planner it names, named as registered") 
     REQUIRE(planner != nullptr);
     CHECK(planner->getName() == name);
   }
+}
+
+TEST_CASE(
+    "the registry lists sorted unique names and takes added planners that may replace stock ones") {
+  const auto si = spaceInformation();
+  auto& registry = PlannerRegistry::instance();
+  auto names = registry.names();
+  CHECK(std::is_sorted(names.begin(), names.end()));
+  CHECK(std::adjacent_find(names.begin(), names.end()) == names.end());
+  CHECK(registry.contains("GraspConnect"));
+  CHECK_FALSE(registry.contains("pSBL"));
+  CHECK_FALSE(registry.contains("MyPlanner"));
+  registry.add("MyPlanner", [](const ompl::base::SpaceInformationPtr& s) -> ompl::base::PlannerPtr {
+    return std::make_shared<ompl::geometric::RRT>(s);
+  });
+  CHECK(registry.contains("MyPlanner"));
+  names = registry.names();
+  CHECK(std::count(names.begin(), names.end(), "MyPlanner") == 1);
+  CHECK(std::is_sorted(names.begin(), names.end()));
+  auto mine = registry.allocate("MyPlanner", si);
+  CHECK(std::dynamic_pointer_cast<ompl::geometric::RRT>(mine) != nullptr);
+  CHECK(mine->getName() == "MyPlanner");
+  // Added under a stock name, it replaces the stock planner (and the name is not listed twice).
+  CHECK(std::dynamic_pointer_cast<ompl::geometric::RRT>(registry.allocate("EST", si)) == nullptr);
+  registry.add("EST", [](const ompl::base::SpaceInformationPtr& s) -> ompl::base::PlannerPtr {
+    return std::make_shared<ompl::geometric::RRT>(s);
+  });
+  CHECK(std::dynamic_pointer_cast<ompl::geometric::RRT>(registry.allocate("EST", si)) != nullptr);
+  names = registry.names();
+  CHECK(std::count(names.begin(), names.end(), "EST") == 1);
+  registry.add("EST", [](const ompl::base::SpaceInformationPtr& s) -> ompl::base::PlannerPtr {
+    return std::make_shared<ompl::geometric::EST>(s);
+  });  // as it was, for the tests after this one
 }
 
 TEST_CASE("planner parameters are set by name and checked") {

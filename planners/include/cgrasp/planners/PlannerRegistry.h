@@ -27,7 +27,8 @@ class PlannerRegistry {
 
   /// Registers (or replaces) a planner under `name`.
   void add(const std::string& name, PlannerAllocator allocator);
-  bool contains(const std::string& name) const { return allocators_.count(name) > 0; }
+  bool contains(const std::string& name) const;
+  /// Every planner's name, sorted.
   std::vector<std::string> names() const;
 
   /// A new planner `name` with `parameters` applied through OMPL's ParamSet. Throws
@@ -39,8 +40,8 @@ class PlannerRegistry {
                                   const PlannerParameters& parameters = {}) const;
 
  private:
-  PlannerRegistry();
-  std::map<std::string, PlannerAllocator> allocators_;
+  PlannerRegistry() = default;
+  std::map<std::string, PlannerAllocator> allocators_;  ///< added ones; the stock ones are a table
 };
 
 /// Applies `parameters` to `planner` (see PlannerRegistry::allocate for the errors).
