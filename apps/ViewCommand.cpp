@@ -16,6 +16,7 @@
 #include "HtmlReport.h"
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/common/InputFile.h"
+#include "cgrasp/common/detail/JsonReader.h"
 #include "cgrasp/hw/TimeParameterization.h"
 #include "cgrasp/hw/TrajectoryFollower.h"
 #include "cgrasp/kinematics/ConfigurationFile.h"
@@ -31,19 +32,6 @@ struct ViewOptions {
 
 std::string readText(const std::string& path, const char* what) {
   return readInputFile(path, what);
-}
-
-nlohmann::json parseJson(const std::string& text, const std::string& path) {
-  // nlohmann's lexer ends the input at a NUL byte: what follows would pass unread.
-  if (text.find('\0') != std::string::npos) {
-    throw InputError(path + ": malformed JSON: a NUL byte at offset " +
-                     std::to_string(text.find('\0')));
-  }
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": malformed JSON: " + e.what());
-  }
 }
 
 double finiteNumber(const nlohmann::json& j, const std::string& where) {
@@ -128,7 +116,7 @@ void requireInRanges(const Arm& arm, const Configuration& q, const std::string& 
 
 void readTrajectoryJson(const std::string& path, const Arm& arm, ReportContent& content) {
   const int sections = arm.sectionCount();
-  const nlohmann::json j = parseJson(readText(path, "trajectory file"), path);
+  const nlohmann::json j = detail::parseJson(readText(path, "trajectory file"), path);
   if (!j.is_object() || !j.contains("points") || !j["points"].is_array()) {
     throw InputError(path + ": points: expected a list of timed setpoints");
   }
@@ -257,7 +245,7 @@ int runView(const ViewOptions& o) {
   if (arm.isSpatial()) throw InputError(o.scene + ": arm: the viewer draws planar arms only");
   const int sections = arm.sectionCount();
   const std::string plan_text = readText(o.plan, "plan file");
-  const nlohmann::json plan = parseJson(plan_text, o.plan);
+  const nlohmann::json plan = detail::parseJson(plan_text, o.plan);
   content.path = parseConfigurations(plan_text, o.plan, arm);
   if (content.path.empty()) throw InputError(o.plan + ": path: no configurations");
   for (size_t k = 0; k < content.path.size(); ++k)

@@ -1,13 +1,11 @@
 #include "cgrasp/kinematics/ConfigurationFile.h"
 
-#include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/common/InputFile.h"
+#include "cgrasp/common/detail/JsonReader.h"
 
 namespace cgrasp {
 
@@ -37,21 +35,21 @@ std::vector<double> numberList(const nlohmann::json& j, const std::string& where
 
 std::vector<Configuration> parseConfigurations(const std::string& text, const std::string& path,
                                                const Arm& arm) {
-  // nlohmann's lexer ends the input at a NUL byte: what follows would pass unread.
-  if (text.find('\0') != std::string::npos) {
-    throw InputError(path + ": malformed JSON: a NUL byte at offset " +
-                     std::to_string(text.find('\0')));
+  nlohmann::json j = detail::parseJson(text, path);
+  // `cgrasp plan --json` output carries its path under "path", and only an exact plan's
+  // path is one to follow.
+  if (j.is_object()) {
+    if (j.contains("status") && j["status"] != "exact") {
+      throw InputError(path + ": status: the plan is " + j["status"].dump() +
+                       ", not \"exact\": it has no path to follow");
+    }
+    if (!j.contains("path")) {
+      throw InputError(path +
+                       ": path: missing (expected a plan from `cgrasp plan --json`, or a "
+                       "list of {\"kappa\": [...], \"length\": [...]})");
+    }
+    j = nlohmann::json(j["path"]);
   }
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {  // parse errors, and numbers beyond double
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    throw InputError(path + ": malformed JSON: " + what);
-  }
-  // `cgrasp plan --json` output carries its path under "path".
-  if (j.is_object() && j.contains("path")) j = nlohmann::json(j["path"]);
   if (!j.is_array()) {
     throw InputError(path + ": expected a list of {\"kappa\": [...], \"length\": [...]}");
   }
