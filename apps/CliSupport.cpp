@@ -80,17 +80,6 @@ void requireCount(const std::vector<double>& values, int n, const std::string& o
   }
 }
 
-void requireInRange(double v, const Range& r, const std::string& option, size_t i,
-                    bool offer_override) {
-  if (!r.contains(v, 1e-12)) {
-    std::ostringstream os;
-    os << option << "[" << i << "]: " << v << " is outside the section's range [" << r.min << ", "
-       << r.max << "]";
-    // Only `fk` has --ignore-limits; a start configuration must be inside the ranges.
-    if (offer_override) os << " (use --ignore-limits to evaluate anyway)";
-    throw InputError(os.str());
-  }
-}
 }  // namespace
 
 Configuration configurationFromOptions(const Arm& arm, const std::vector<double>& kappa,
@@ -114,13 +103,13 @@ Configuration configurationFromOptions(const Arm& arm, const std::vector<double>
     if (q.length[i] < 0.0) {
       throw InputError(s_opt + "[" + std::to_string(i) + "]: length must not be negative");
     }
-    if (!ignore_limits) {
-      // Plain --kappa/--length are fk's, the one command with --ignore-limits.
-      const bool fk = prefix == "--";
-      requireInRange(q.kappa[i], arm.section(i).kappa, k_opt, k, fk);
-      requireInRange(q.length[i], arm.section(i).length, s_opt, k, fk);
-      requireInRange(q.phi[i], arm.section(i).phi.value_or(Range{0.0, 0.0}), p_opt, k, fk);
-    }
+  }
+  const std::string why = ignore_limits ? std::string() : arm.violation(q, 1e-12);
+  if (!why.empty()) {
+    // Plain --kappa/--length are fk's, the one command with --ignore-limits; a start
+    // configuration must be inside the ranges.
+    throw InputError(prefix + why +
+                     (prefix == "--" ? " (use --ignore-limits to evaluate anyway)" : ""));
   }
   return q;
 }

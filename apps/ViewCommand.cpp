@@ -97,23 +97,6 @@ void requireKnownKeys(const nlohmann::json& j, const std::string& where,
   }
 }
 
-/// Throws InputError naming the setpoint and variable when `q` leaves the arm's ranges (a
-/// trajectory the arm could never have followed).
-void requireInRanges(const Arm& arm, const Configuration& q, const std::string& where) {
-  for (int i = 0; i < arm.sectionCount(); ++i) {
-    const SectionSpec& spec = arm.section(i);
-    for (const auto& [name, value, range] : {std::make_tuple("kappa", q.kappa[i], spec.kappa),
-                                             std::make_tuple("length", q.length[i], spec.length)}) {
-      if (!range.contains(value, 1e-9)) {
-        std::ostringstream message;
-        message << where << "." << name << "[" << i << "]: " << value
-                << " is outside the section's range [" << range.min << ", " << range.max << "]";
-        throw InputError(message.str());
-      }
-    }
-  }
-}
-
 void readTrajectoryJson(const std::string& path, const Arm& arm, ReportContent& content) {
   const int sections = arm.sectionCount();
   const nlohmann::json j = detail::parseJson(readText(path, "trajectory file"), path);
@@ -142,7 +125,9 @@ void readTrajectoryJson(const std::string& path, const Arm& arm, ReportContent& 
     last = state.time;
     state.q = Configuration(sectionValues(p["kappa"], where + ".kappa", sections),
                             sectionValues(p["length"], where + ".length", sections));
-    requireInRanges(arm, state.q, where);
+    // A trajectory the arm could never have followed.
+    if (const std::string why = arm.violation(state.q, 1e-9); !why.empty())
+      throw InputError(where + ": " + why);
     content.trajectory.push_back(state);
   }
   if (j.contains("waypoint_times")) {
@@ -249,7 +234,8 @@ int runView(const ViewOptions& o) {
   content.path = parseConfigurations(plan_text, o.plan, arm);
   if (content.path.empty()) throw InputError(o.plan + ": path: no configurations");
   for (size_t k = 0; k < content.path.size(); ++k)
-    requireInRanges(arm, content.path[k], o.plan + ": path[" + std::to_string(k) + "]");
+    if (const std::string why = arm.violation(content.path[k], 1e-9); !why.empty())
+      throw InputError(o.plan + ": path[" + std::to_string(k) + "]: " + why);
   readGrasp(plan, o.plan, content);
 
   if (!o.trajectory.empty()) {

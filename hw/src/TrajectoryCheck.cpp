@@ -8,16 +8,6 @@
 
 namespace cgrasp {
 
-namespace {
-void requireInRange(double v, const Range& r, const std::string& where) {
-  if (!std::isfinite(v) || !r.contains(v, 1e-9)) {
-    std::ostringstream os;
-    os << where << " = " << v << " is outside the arm's range [" << r.min << ", " << r.max << "]";
-    throw InputError(os.str());
-  }
-}
-}  // namespace
-
 std::string rateViolation(const Arm& arm, const Configuration& from, const Configuration& to,
                           double seconds, double factor, double absolute) {
   const double allowance = factor * std::max(seconds, 0.0);
@@ -41,24 +31,9 @@ std::string rateViolation(const Arm& arm, const Configuration& from, const Confi
 
 void checkTrajectory(const Arm& arm, const std::vector<Configuration>& path,
                      const Trajectory& trajectory, double rate_tolerance) {
-  const int n = arm.sectionCount();
   for (size_t k = 0; k < path.size(); ++k) {
-    const Configuration& q = path[k];
-    const std::string where = "path waypoint " + std::to_string(k) + ": ";
-    if (q.sections() != n)
-      throw InputError(where + "has " + std::to_string(q.sections()) + " sections, the arm " +
-                       std::to_string(n));
-    for (int i = 0; i < n; ++i) {
-      const SectionSpec& s = arm.section(i);
-      const std::string idx = "[" + std::to_string(i) + "]";
-      requireInRange(q.kappa[i], s.kappa, where + "kappa" + idx);
-      requireInRange(q.length[i], s.length, where + "length" + idx);
-      requireInRange(q.phi[i], s.phi.value_or(Range{0.0, 0.0}), where + "phi" + idx);
-      if (!s.admits(q.kappa[i], q.length[i], 1e-9)) {
-        throw InputError(where + "kappa" + idx + ", length" + idx +
-                         " are outside the section's coupled limits");
-      }
-    }
+    const std::string why = arm.violation(path[k], 1e-9);
+    if (!why.empty()) throw InputError("path waypoint " + std::to_string(k) + ": " + why);
   }
   const auto& points = trajectory.points;
   for (size_t k = 1; k < points.size(); ++k) {

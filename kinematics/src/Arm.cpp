@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/kinematics/PlanarPrimitives.h"
@@ -106,6 +107,37 @@ bool Arm::admits(const Configuration& q, double tolerance) const {
     if (!phi.contains(q.phi[i], tolerance)) return false;
   }
   return true;
+}
+
+std::string Arm::violation(const Configuration& q, double tolerance) const {
+  if (q.sections() != sectionCount()) {
+    return "has " + std::to_string(q.sections()) + " sections, the arm " +
+           std::to_string(sectionCount());
+  }
+  for (int i = 0; i < sectionCount(); ++i) {
+    const SectionSpec& sec = section(i);
+    const std::string index = "[" + std::to_string(i) + "]";
+    const Range phi = sec.phi.value_or(Range{0.0, 0.0});
+    const std::tuple<const char*, double, Range> variables[3] = {
+        {"kappa", q.kappa[i], sec.kappa},
+        {"length", q.length[i], sec.length},
+        {"phi", q.phi[i], phi}};
+    for (const auto& [name, value, range] : variables) {
+      if (!range.contains(value, tolerance)) {
+        std::ostringstream os;
+        os << name << index << " = " << value << " is outside the section's range [" << range.min
+           << ", " << range.max << "]";
+        return os.str();
+      }
+    }
+    if (!sec.admits(q.kappa[i], q.length[i], tolerance)) {
+      std::ostringstream os;
+      os << "kappa" << index << ", length" << index << " = (" << q.kappa[i] << ", " << q.length[i]
+         << ") are outside the section's coupled limits";
+      return os.str();
+    }
+  }
+  return "";
 }
 
 Configuration Arm::clamp(const Configuration& q) const {

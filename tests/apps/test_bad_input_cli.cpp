@@ -124,14 +124,14 @@ TEST_CASE("cgrasp view refuses trajectories and paths the arm could not have fol
       {"{\"time\": 0,", "{\"colour\": 1, \"time\": 0,", "points[0].colour: unknown key"},
       {"{\"period\": 0.01,", "{\"period\": -1, \"extra\": 2,", "extra: unknown key"},
       {"{\"period\": 0.01,", "{\"period\": -1,", "period"},
-      {"{\"time\": 0, \"kappa\": [", "{\"time\": 0, \"kappa\": [50, ", "points[0].kappa[0]"}};
+      {"{\"time\": 0, \"kappa\": [", "{\"time\": 0, \"kappa\": [50, ", "points[0]: kappa[0] = 50"}};
   for (const auto& c : cases) {
     INFO(c.to);
     std::string mutated = text;
     const auto at = mutated.find(c.from);
     REQUIRE(at != std::string::npos);
     mutated.replace(at, c.from.size(), c.to);
-    if (c.fragment == "points[0].kappa[0]") {
+    if (c.fragment == "points[0]: kappa[0] = 50") {
       // Drop the first kappa value the insertion displaced, keeping three per point.
       const auto comma = mutated.find(',', at + c.to.size());
       mutated.erase(at + c.to.size(), comma + 1 - (at + c.to.size()));
@@ -148,7 +148,7 @@ TEST_CASE("cgrasp view refuses trajectories and paths the arm could not have fol
   const CliResult r = runCli("view --scene " + kDemo + " --plan " + path_only + " --out " +
                              (dir / "w.html").string());
   CHECK(r.code == 2);
-  CHECK(r.err.find("path[1].kappa[0]") != std::string::npos);
+  CHECK(r.err.find("path[1]: kappa[0] = 50 is outside") != std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -136,4 +137,40 @@ TEST_CASE("coupled limits cut the corners of the box") {
   CHECK_FALSE(arm.section(0).admits(-0.1, 0.3));
   Configuration q{{3.9}, {0.39}};
   CHECK_FALSE(arm.admits(q));
+}
+
+TEST_CASE("an arm says why it does not admit a configuration, exactly when it does not") {
+  const Arm arm = parseArm(R"(sections:
+  - {kappa: [-1, 2], length: [0.2, 0.4], radius: 0.03}
+  - kappa: [0, 4]
+    length: [0.2, 0.4]
+    radius: 0.02
+    coupled_limits: [[0, 0.2], [4, 0.2], [4, 0.3], [2, 0.4], [0, 0.4]]
+)",
+                           "arm.yaml");
+  CHECK(arm.violation(Configuration({0.5, 1.0}, {0.3, 0.3})).empty());
+  CHECK(arm.violation(Configuration({0.5, 9.0}, {0.3, 0.3})) ==
+        "kappa[1] = 9 is outside the section's range [0, 4]");
+  CHECK(arm.violation(Configuration({0.5, 1.0}, {0.1, 0.3})) ==
+        "length[0] = 0.1 is outside the section's range [0.2, 0.4]");
+  CHECK(arm.violation(Configuration({0.5, 3.9}, {0.3, 0.39})) ==
+        "kappa[1], length[1] = (3.9, 0.39) are outside the section's coupled limits");
+  CHECK_THAT(arm.violation(Configuration({std::nan(""), 1.0}, {0.3, 0.3})),
+             Contains("kappa[0] = nan"));
+  Configuration twisted({0.5, 1.0}, {0.3, 0.3});
+  twisted.phi[0] = 0.1;  // a planar arm's sections have no twist range
+  CHECK(arm.violation(twisted) == "phi[0] = 0.1 is outside the section's range [0, 0]");
+  CHECK(arm.violation(Configuration({0.5}, {0.3})) == "has 1 sections, the arm 2");
+  // Brute force over a grid reaching past every range: empty exactly when admitted.
+  int outside = 0;
+  for (double k0 = -1.5; k0 <= 2.5; k0 += 0.25) {
+    for (double k1 = -0.5; k1 <= 4.5; k1 += 0.25) {
+      for (double s1 = 0.15; s1 <= 0.45; s1 += 0.0125) {
+        const Configuration q({k0, k1}, {0.3, s1});
+        CHECK(arm.violation(q).empty() == arm.admits(q));
+        outside += arm.admits(q) ? 0 : 1;
+      }
+    }
+  }
+  CHECK(outside > 100);
 }

@@ -79,6 +79,11 @@ class Arm {
 
   /// True when every section's (kappa, length, phi) is within its limits.
   bool admits(const Configuration& q, double tolerance = 1e-12) const;
+  /// Why `q` is not admitted: its first variable outside a range, as "kappa[2] = 9 is
+  /// outside the section's range [-4.7, 4.7]" (a NaN is outside every range), else a
+  /// section outside its coupled limits, or a section count that is not the arm's. Empty
+  /// exactly when admits(q, tolerance).
+  std::string violation(const Configuration& q, double tolerance = 1e-12) const;
   /// The configuration clamped into every box range (coupled polygons are not projected).
   Configuration clamp(const Configuration& q) const;
   /// The configuration with every variable at the middle of its range.
