@@ -202,19 +202,10 @@ int runGrasps(const GraspsOptions& o) {
     throw InputError("--per-case: must be in [1, " + std::to_string(kMaxPerCase) + "], got " +
                      std::to_string(o.per_case));
   }
-  requireFinite({o.friction, o.squeeze}, "--friction/--squeeze");
+  requireFinite({o.friction}, "--friction");
   if (o.friction < 0.0) throw InputError("--friction: must be >= 0");
-  if (o.squeeze < 0.0) throw InputError("--squeeze: must be >= 0");
   const Arm arm = loadArm(o.arm);
-  double min_radius = std::numeric_limits<double>::infinity();
-  for (const auto& section : arm.sections()) min_radius = std::min(min_radius, section.radius);
-  if (o.squeeze > 0.0 && o.squeeze >= min_radius) {
-    // The scene file's rule (validateScene): deeper, the backbone itself enters the object.
-    std::ostringstream message;
-    message << "--squeeze: must be less than the smallest tube radius " << min_radius << " m, got "
-            << o.squeeze;
-    throw InputError(message.str());
-  }
+  validateSqueeze(o.squeeze, arm, "--squeeze");  // the scene file's rule
   GraspOptions options;
   options.wrap = o.wrap;
   options.family_grid = o.grid;

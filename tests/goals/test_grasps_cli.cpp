@@ -68,6 +68,8 @@ TEST_CASE("cgrasp grasps: exit codes") {
                           "--circle -0.15 0.5 0.18 --grid 100000 --json",
                           "--circle -0.15 0.5 0.18 --per-case 100000000 --json",
                           "--circle -0.15 0.5 0.18 --squeeze 1 --json",
+                          "--circle -0.15 0.5 0.18 --squeeze -0.001 --json",
+                          "--circle -0.15 0.5 0.18 --squeeze nan --json",
                           "--polygon 0 0.4 -0.3 0.6 -0.3 0.4 0 0.6 --json"}) {
     const Run r = run(bad);
     CHECK(r.code == 2);

@@ -252,6 +252,18 @@ namespace {
 constexpr double kMinPolygonArea = 1e-10;
 }  // namespace
 
+void validateSqueeze(double squeeze, const Arm& arm, const std::string& name) {
+  if (!std::isfinite(squeeze))
+    throw InputError(name + ": expected a finite number, got " + num(squeeze));
+  if (squeeze < 0.0) throw InputError(name + ": must not be negative, got " + num(squeeze));
+  double min_radius = std::numeric_limits<double>::infinity();
+  for (const auto& sec : arm.sections()) min_radius = std::min(min_radius, sec.radius);
+  if (squeeze >= min_radius && squeeze > 0.0) {
+    throw InputError(name + ": must be less than the smallest tube radius " + num(min_radius) +
+                     " (the backbone itself would enter the target), got " + num(squeeze));
+  }
+}
+
 void validatePolygon(const std::vector<Eigen::Vector2d>& p, const std::string& name) {
   auto fail = [&](const std::string& key, const std::string& problem) {
     throw InputError(key + ": " + problem);
@@ -320,14 +332,7 @@ void validateScene(const Scene& scene) {
   if (!(scene.table_friction >= 0.0 && scene.table_friction <= 10.0)) {
     fail("table_friction", "must be in [0, 10], got " + num(scene.table_friction));
   }
-  finite(scene.squeeze, "squeeze");
-  if (scene.squeeze < 0.0) fail("squeeze", "must not be negative, got " + num(scene.squeeze));
-  double min_radius = std::numeric_limits<double>::infinity();
-  for (const auto& sec : arm.sections()) min_radius = std::min(min_radius, sec.radius);
-  if (scene.squeeze >= min_radius && scene.squeeze > 0.0) {
-    fail("squeeze", "must be less than the smallest tube radius " + num(min_radius) +
-                        " (the backbone itself would enter the target), got " + num(scene.squeeze));
-  }
+  validateSqueeze(scene.squeeze, arm, scene.source + ": squeeze");
   const Configuration& q = scene.start;
   if (q.sections() != arm.sectionCount()) {
     fail("start", "expected " + std::to_string(arm.sectionCount()) + " sections, got " +

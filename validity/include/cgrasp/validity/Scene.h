@@ -103,4 +103,9 @@ void validateScene(const Scene& scene);
 /// for outlines given elsewhere (the command line). Throws InputError "<name>: <problem>".
 void validatePolygon(const std::vector<Eigen::Vector2d>& vertices, const std::string& name);
 
+/// The squeeze rule of validateScene alone (finite, >= 0, less than the arm's smallest tube
+/// radius, or the backbone itself would enter the target). Throws InputError
+/// "<name>: <problem>".
+void validateSqueeze(double squeeze, const Arm& arm, const std::string& name);
+
 }  // namespace cgrasp
