@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include "cgrasp/common/InputError.h"
@@ -125,9 +126,31 @@ Trajectory TimeParameterizer::parameterize(const std::vector<Configuration>& pat
   // A setpoint list this long is a unit mistake (rates of 1e-9, a period of 1e-9 s), not a
   // motion to send: refuse it rather than fill memory for hours.
   if (!(total / period <= static_cast<double>(kMaxSetpoints))) {
+    // Name what sets the longest segment: the variable that moves farthest for its rate.
+    size_t longest = 0;
+    for (size_t k = 1; k < profiles.size(); ++k) {
+      if (profiles[k].duration > profiles[longest].duration) longest = k;
+    }
+    const Configuration &a = path[longest], &b = path[longest + 1];
+    double slowest = 0.0;
+    std::ostringstream cause;
+    for (int i = 0; i < a.sections(); ++i) {
+      const SectionRateLimits& l = limits_[static_cast<size_t>(i)];
+      const std::tuple<const char*, double, double> moves[3] = {
+          {"kappa", b.kappa[i] - a.kappa[i], l.kappa_rate},
+          {"length", b.length[i] - a.length[i], l.length_rate},
+          {"phi", std::remainder(b.phi[i] - a.phi[i], 2.0 * M_PI), l.phi_rate}};
+      for (const auto& [name, delta, rate] : moves) {
+        if (std::abs(delta) / rate <= slowest) continue;
+        slowest = std::abs(delta) / rate;
+        cause.str("");
+        cause << " (segment " << longest << ": " << name << "[" << i << "] moves by "
+              << std::abs(delta) << " at a rate of " << rate << ")";
+      }
+    }
     std::ostringstream message;
-    message << "trajectory: the path takes " << total << " s, which at a period of " << period
-            << " s is more than " << kMaxSetpoints
+    message << "trajectory: the path takes " << total << " s" << cause.str()
+            << ", which at a period of " << period << " s is more than " << kMaxSetpoints
             << " setpoints (check the arm's rates and the period)";
     throw InputError(message.str());
   }

@@ -123,6 +123,10 @@ class ArmParser : private detail::YamlReader {
         fail(where + "." + key, message.str());
       }
     };
+    // Actuation rates this slow are unit mistakes: a path would take years to follow.
+    within("kappa_rate", spec.kappa_rate, 1e-6, 1e6, "1/(m s)");
+    within("length_rate", spec.length_rate, 1e-6, 1e6, "m/s");
+    within("phi_rate", spec.phi_rate, 1e-6, 1e6, "rad/s");
     within("bending_stiffness", spec.bending_stiffness, 1e-3, 1e6, "N m^2");
     within("mass", spec.mass, 1e-3, 1e3, "kg");
     if (const YAML::Node poly = node["coupled_limits"]) {

@@ -159,3 +159,25 @@ TEST_CASE("the section tips move slowly enough for a lagging arm to stay within 
   CHECK_THROWS_AS(TimeParameterizer(arm, 0.5, 0.0), InputError);
   CHECK_THROWS_AS(TimeParameterizer(arm, 0.5, std::nan("")), InputError);
 }
+
+TEST_CASE("a trajectory too long to send names the variable whose rate makes it so") {
+  const Arm arm = parseArm(R"(sections:
+  - {kappa: [-1, 2], length: [0.2, 0.4], radius: 0.03}
+  - {kappa: [0, 4], length: [0.2, 0.4], radius: 0.02, length_rate: 1e-6}
+)",
+                           "slow.yaml");
+  const TimeParameterizer timer(arm, 0.5);
+  const std::vector<Configuration> path = {Configuration({0.0, 1.0}, {0.3, 0.3}),
+                                           Configuration({0.5, 1.5}, {0.3, 0.3}),
+                                           Configuration({0.5, 1.5}, {0.35, 0.38})};
+  // Segment 1: length[1] moves 0.08 m at 1e-6 m/s, about 8e4 s: 8e6 setpoints at 10 ms.
+  CHECK_THROWS_WITH(timer.parameterize(path, 0.01),
+                    Catch::Matchers::Contains("segment 1: length[1] moves by 0.08") &&
+                        Catch::Matchers::Contains("at a rate of 1e-06") &&
+                        Catch::Matchers::Contains("setpoints"));
+  // Below the arm file's floor, a rate is refused where it is written.
+  CHECK_THROWS_WITH(parseArm("sections:\n  - {kappa: [0, 1], length: [0.2, 0.4], radius: 0.03, "
+                             "kappa_rate: 1e-9}\n",
+                             "slow.yaml"),
+                    Catch::Matchers::Contains("slow.yaml: sections[0].kappa_rate: must be in"));
+}
