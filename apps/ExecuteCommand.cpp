@@ -76,7 +76,7 @@ int runExecute(const ExecuteOptions& o) {
     if (!verifyGraspPath(problem, path)) {
       std::cerr << "cgrasp: " << o.path << ": the path is not a certified grasp path in " << o.scene
                 << " (use --no-verify to send it anyway)\n";
-      return kNoSolution;
+      return kBadInput;  // as `simulate` refuses it: the path given is not one to follow
     }
   }
   if (!o.csv.empty()) writeTrajectoryCsv(trajectory, o.csv);

@@ -123,6 +123,14 @@ TEST_CASE("cgrasp execute: bad input is exit 2 with one line, an abort exit 1") 
             std::string::npos);
     }
   }
+  SECTION("a path that is not certified in the scene: exit 2, as simulate refuses it") {
+    // kShortPath does not end on a grasp of example.yaml's target.
+    const CliResult r = runCli("execute --scene " + kExample + " --path " + good + " --sim --fast");
+    CHECK(r.code == 2);
+    CHECK(oneLine(r.err));
+    CHECK(r.err.find("not a certified grasp path") != std::string::npos);
+    CHECK(r.err.find("--no-verify") != std::string::npos);
+  }
   SECTION("a path file that does not parse") {
     const std::string bad = writeTempFile("cgrasp_path", ".json", "[{\"kappa\": [0, 3.5");
     const CliResult r = runCli("execute --scene " + kExample + " --path " + bad + " --sim");
