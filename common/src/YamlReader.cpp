@@ -102,6 +102,9 @@ std::string YamlReader::scalar(const YAML::Node& node, const std::string& key) c
 double YamlReader::number(const YAML::Node& node, const std::string& key) const {
   if (!node.IsScalar()) fail(key, "expected a number");
   const std::string text = node.as<std::string>();
+  // A quoted scalar is a string in YAML, whatever it spells ("525" is not 525): yaml-cpp
+  // would convert it, so a number written as text would pass unnoticed.
+  if (node.Tag() == "!") fail(key, "expected a number, got the quoted string \"" + text + "\"");
   double value = 0.0;
   try {
     value = node.as<double>();

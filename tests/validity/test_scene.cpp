@@ -216,6 +216,12 @@ TEST_CASE("bad scene files are one-line errors naming the file, key and value") 
   SECTION("negative squeeze") {
     requireError(replaced("squeeze: 0.0", "squeeze: -0.01"), {"squeeze", "-0.01"});
   }
+  SECTION("a number written as a quoted string") {
+    // YAML reads "0.5" as text; yaml-cpp converted it silently.
+    requireError(replaced("wrap: 0.5", "wrap: \"0.5\""), {"wrap", "quoted string"});
+    requireError(replaced("kappa: [0.0, 3.5, 0.0]", "kappa: [0.0, '3.5', 0.0]"),
+                 {"start.kappa", "quoted string \"3.5\""});
+  }
   SECTION("squeeze through the whole tube") {
     requireError(replaced("squeeze: 0.0", "squeeze: 0.03"), {"squeeze", "0.03"});
   }
