@@ -76,6 +76,9 @@ PngPixels decodePng(const std::string& bytes, const std::string& source) {
     fail(source, std::string("corrupt PNG: ") + s.message);
   }
   png_set_read_fn(png, &s, readBytes);
+  // libpng only warns of image data beyond the rows the header declares ("Too much image
+  // data", "Extra compressed data"): a depth frame that is not the size it says is corrupt.
+  png_set_benign_errors(png, 0);
   // 2^15 per side is far beyond any depth camera and keeps the buffers inside size_t.
   png_set_user_limits(png, 32768, 32768);
   png_read_info(png, info);

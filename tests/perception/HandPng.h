@@ -27,13 +27,15 @@ inline void appendChunk(std::string* png, const std::string& type, const std::st
 }
 
 /// A PNG of `samples` (row-major, `channels` per pixel) at `bit_depth` 8 or 16;
-/// colour type 0 (grey) for one channel, 2 (RGB) for three.
+/// colour type 0 (grey) for one channel, 2 (RGB) for three. A `declared_height` other than
+/// -1 goes into the header instead of `height` (a file whose data holds more rows).
 inline std::string handPng(int width, int height, int channels, int bit_depth,
-                           const std::vector<std::uint16_t>& samples) {
+                           const std::vector<std::uint16_t>& samples, int declared_height = -1) {
   std::string png = "\x89PNG\r\n\x1a\n";
   std::string ihdr;
   appendBigEndian32(&ihdr, static_cast<std::uint32_t>(width));
-  appendBigEndian32(&ihdr, static_cast<std::uint32_t>(height));
+  appendBigEndian32(&ihdr,
+                    static_cast<std::uint32_t>(declared_height >= 0 ? declared_height : height));
   ihdr.push_back(static_cast<char>(bit_depth));
   ihdr.push_back(static_cast<char>(channels == 1 ? 0 : 2));
   ihdr.append(3, '\0');  // deflate, adaptive filtering, no interlace

@@ -98,6 +98,10 @@ TEST_CASE("Bad PNG depth files are one-line InputErrors naming the file") {
              Catch::Contains("8-bit PNG") && Catch::Contains("16-bit single-channel"));
   CHECK_THAT(depthError(test::handPng(1, 1, 3, 16, {1, 2, 3})), Catch::Contains("3 channel"));
   CHECK_THAT(depthError("\x89PNG\r\n\x1a\n"), Catch::Contains("depth.png"));
+  // Six rows of data under a header of four: libpng only warned, and two rows were dropped.
+  CHECK_THAT(depthError(test::handPng(4, 6, 1, 16, std::vector<std::uint16_t>(24, 1000), 4)),
+             Catch::Contains("depth.png: corrupt PNG") && Catch::Contains("Too much image data"));
+  CHECK(depthError(test::handPng(4, 6, 1, 16, std::vector<std::uint16_t>(24, 1000), 6)).empty());
   CHECK_THROWS_WITH(readDepthImage("/nonexistent/d.png", 0.001),
                     Catch::Contains("/nonexistent/d.png"));
 }
