@@ -8,6 +8,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/common/InputFile.h"
@@ -192,6 +193,16 @@ void validateCamera(const CameraModel& c) {
     fail("intrinsics.fy", "must be positive, got " + num(k.fy));
   if (!std::isfinite(k.cx)) fail("intrinsics.cx", "must be finite");
   if (!std::isfinite(k.cy)) fail("intrinsics.cy", "must be finite");
+  // A focal length far off the image size (a unit slip: metres for pixels) would only show
+  // later as a table that cannot be found; a pinhole camera sees 1 to 175 degrees.
+  for (const auto& [key, f, pixels] : {std::make_tuple("intrinsics.fx", k.fx, c.width),
+                                       std::make_tuple("intrinsics.fy", k.fy, c.height)}) {
+    const double fov = 2.0 * std::atan(0.5 * pixels / f) * 180.0 / M_PI;
+    if (!(fov >= 1.0 && fov <= 175.0)) {
+      fail(key, num(f) + " px over " + std::to_string(pixels) + " px is a field of view of " +
+                    num(fov) + " degrees; expected 1 to 175 (a focal length in pixels)");
+    }
+  }
   const PlumbBob& d = c.distortion;
   for (double v : {d.k1, d.k2, d.p1, d.p2, d.k3}) {
     if (!std::isfinite(v)) fail("distortion", "coefficients must be finite");

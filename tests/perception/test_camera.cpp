@@ -89,6 +89,14 @@ TEST_CASE("Bad camera files are InputErrors naming the file and key") {
   CHECK_THAT(errorOf(replaced(kValid, "cy: 239.5", "cy: 239.5, skew: 0")),
              Catch::Contains("intrinsics.skew: unknown key"));
   CHECK_THAT(errorOf(replaced(kValid, "fx: 525.0", "fx: -1")), Catch::Contains("intrinsics.fx"));
+  // A focal length in metres (a unit slip) was blamed on the depth frame: no table found.
+  // 640 px at 0.0036 is a 180-degree view, at 1e5 px a third of a degree.
+  CHECK_THAT(
+      errorOf(replaced(kValid, "fx: 525.0", "fx: 0.0036")),
+      Catch::Contains("intrinsics.fx: 0.0036 px over 640 px") && Catch::Contains("1 to 175"));
+  CHECK_THAT(errorOf(replaced(kValid, "fy: 525.0", "fy: 1e5")),
+             Catch::Contains("intrinsics.fy") && Catch::Contains("field of view"));
+  CHECK_NOTHROW(parseCamera(replaced(kValid, "fx: 525.0", "fx: 100"), "cam.yaml"));  // 145 deg
   CHECK_THAT(errorOf(replaced(kValid, "fy: 525.0", "fy: abc")),
              Catch::Contains("intrinsics.fy: expected a number, got 'abc'"));
   CHECK_THAT(errorOf(replaced(kValid, "width: 640\n", "")), Catch::Contains("width: missing"));
