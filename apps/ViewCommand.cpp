@@ -130,12 +130,40 @@ void readTrajectoryJson(const std::string& path, const Arm& arm, ReportContent& 
       throw InputError(where + ": " + why);
     content.trajectory.push_back(state);
   }
+  // What execute writes beside the points must agree with them (and with the plan shown):
+  // the viewer's timeline marks the waypoints at these times.
+  auto seconds = [](double t) {
+    std::ostringstream os;
+    os << t << " s";
+    return os.str();
+  };
+  if (j.contains("duration")) {
+    const double duration = finiteNumber(j["duration"], path + ": duration");
+    if (!(std::abs(duration - last) <= 1e-6)) {
+      throw InputError(path + ": duration: " + seconds(duration) +
+                       ", but the last setpoint is at " + seconds(last));
+    }
+  }
   if (j.contains("waypoint_times")) {
     const nlohmann::json& times = j["waypoint_times"];
     if (!times.is_array()) throw InputError(path + ": waypoint_times: expected a list");
+    if (times.size() != content.path.size()) {
+      throw InputError(path + ": waypoint_times: " + std::to_string(times.size()) +
+                       " times for the plan's " + std::to_string(content.path.size()) +
+                       " waypoints");
+    }
+    const double first = content.trajectory.front().time;
     for (size_t k = 0; k < times.size(); ++k) {
-      content.waypoint_times.push_back(
-          finiteNumber(times[k], path + ": waypoint_times[" + std::to_string(k) + "]"));
+      const std::string where = path + ": waypoint_times[" + std::to_string(k) + "]";
+      const double t = finiteNumber(times[k], where);
+      if (t < first - 1e-6 || t > last + 1e-6) {
+        throw InputError(where + ": " + seconds(t) + " is outside the setpoints' " +
+                         seconds(first) + " to " + seconds(last));
+      }
+      if (!content.waypoint_times.empty() && t < content.waypoint_times.back()) {
+        throw InputError(where + ": earlier than the waypoint before");
+      }
+      content.waypoint_times.push_back(t);
     }
   }
 }

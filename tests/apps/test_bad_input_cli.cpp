@@ -1,8 +1,11 @@
 // Bad input to the commands is a one-line error and exit 2, found before any work is done:
 // each case here once crashed, ran for hours, wrote the wrong file or passed silently.
+#include <nlohmann/json.hpp>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -140,6 +143,30 @@ TEST_CASE("cgrasp view refuses trajectories and paths the arm could not have fol
     CHECK(r.code == 2);
     CHECK(oneLine(r.err));
     CHECK(r.err.find(c.fragment) != std::string::npos);
+  }
+  // Duration and waypoint times that disagree with the setpoints or the plan were drawn as
+  // given (the timeline's waypoint marks off the motion).
+  const nlohmann::json written = nlohmann::json::parse(text);
+  struct Edit {
+    std::function<void(nlohmann::json&)> apply;
+    std::string fragment;
+  };
+  const std::vector<Edit> edits = {
+      {[](nlohmann::json& t) { t["duration"] = t["duration"].get<double>() + 1.0; }, "duration: "},
+      {[](nlohmann::json& t) { t["waypoint_times"].erase(t["waypoint_times"].size() - 1); },
+       "times for the plan's"},
+      {[](nlohmann::json& t) { std::swap(t["waypoint_times"][0], t["waypoint_times"][1]); },
+       "waypoint_times[1]: earlier than the waypoint before"},
+      {[](nlohmann::json& t) { t["waypoint_times"][1] = 1e6; }, "is outside the setpoints'"},
+  };
+  for (const auto& e : edits) {
+    nlohmann::json mutated = written;
+    e.apply(mutated);
+    INFO(e.fragment);
+    const CliResult r = view(mutated.dump(), plan);
+    CHECK(r.code == 2);
+    CHECK(oneLine(r.err));
+    CHECK(r.err.find(e.fragment) != std::string::npos);
   }
   // A plan waypoint outside the ranges is refused as simulate and execute refuse it.
   const std::string path_only = (dir / "path.json").string();
