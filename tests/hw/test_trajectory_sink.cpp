@@ -10,6 +10,7 @@
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/hw/TrajectorySink.h"
 #include "cgrasp/kinematics/ArmFile.h"
+#include "support/TempFiles.h"
 
 using namespace cgrasp;
 
@@ -30,6 +31,7 @@ std::string uniqueName(const std::string& stem) {
 TEST_CASE("the CSV writer writes one row per setpoint, phi and every rate included") {
   const Trajectory traj = sampleTrajectory();
   const std::string path = uniqueName("test_trajectory") + ".csv";
+  cgrasp::test::removeAtExit(path);
   writeTrajectoryCsv(traj, path);
   std::ifstream in(path);
   std::string header, line;
@@ -59,6 +61,7 @@ TEST_CASE("the CSV writer writes one row per setpoint, phi and every rate includ
 TEST_CASE("the JSON writer writes the same trajectory") {
   const Trajectory traj = sampleTrajectory();
   const std::string path = uniqueName("test_trajectory") + ".json";
+  cgrasp::test::removeAtExit(path);
   writeTrajectoryJson(traj, path);
   std::ifstream in(path);
   const nlohmann::json j = nlohmann::json::parse(in);

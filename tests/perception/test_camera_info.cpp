@@ -6,6 +6,7 @@
 
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/perception/CameraInfo.h"
+#include "support/TempFiles.h"
 
 using namespace cgrasp;
 using namespace cgrasp::perception;
@@ -55,6 +56,7 @@ std::string folder() {
   const auto dir =
       std::filesystem::temp_directory_path() / ("cgrasp_caminfo_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
+  cgrasp::test::removeAtExit(dir.string());
   return dir.string();
 }
 

@@ -10,6 +10,7 @@
 #include "cgrasp/perception/ConvexHull.h"
 #include "cgrasp/perception/DepthRenderer.h"
 #include "cgrasp/perception/ObjectDetector.h"
+#include "support/TempFiles.h"
 
 using namespace cgrasp;
 using namespace cgrasp::perception;
@@ -137,6 +138,7 @@ TEST_CASE("The 16-bit millimetre round trip and depth noise with dropout stay wi
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("cgrasp_noisy_depth_" + std::to_string(getpid()) + ".pgm"))
                                .string();
+  cgrasp::test::removeAtExit(path);
   RenderOptions ro;
   ro.noise_sigma = 0.003;
   ro.dropout = 0.15;

@@ -6,14 +6,17 @@
 
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/perception/Image.h"
+#include "support/TempFiles.h"
 
 using namespace cgrasp;
 using namespace cgrasp::perception;
 
 namespace {
 std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_" + name))
-      .string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_" + name)).string();
+  cgrasp::test::removeAtExit(path);
+  return path;
 }
 
 std::string messageOf(const std::string& bytes, double scale = 0.001) {

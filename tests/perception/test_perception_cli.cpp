@@ -25,8 +25,10 @@ Run run(const std::string& args) {
 }
 
 std::string temp(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_" + name))
-      .string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_" + name)).string();
+  cgrasp::test::removeAtExit(path);
+  return path;
 }
 
 void requireOneLineError(const Run& r, const std::string& mention) {

@@ -7,6 +7,7 @@
 #include "HandPng.h"
 #include "cgrasp/common/InputError.h"
 #include "cgrasp/perception/Image.h"
+#include "support/TempFiles.h"
 
 using namespace cgrasp;
 using namespace cgrasp::perception;
@@ -14,8 +15,10 @@ using namespace cgrasp::perception;
 namespace {
 
 std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_" + name))
-      .string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_" + name)).string();
+  cgrasp::test::removeAtExit(path);
+  return path;
 }
 
 std::string depthError(const std::string& bytes) {

@@ -14,30 +14,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "support/TempFiles.h"
+
 namespace cgrasp::test {
 
 struct CliResult {
   int code = -1;
   std::string out, err;
 };
-
-/// A fresh, empty temporary file (mkstemp); the caller may remove it.
-inline std::string uniqueTempFile(const std::string& stem, const std::string& suffix = "") {
-  std::string pattern =
-      (std::filesystem::temp_directory_path() / (stem + "_XXXXXX" + suffix)).string();
-  const int fd = ::mkstemps(pattern.data(), static_cast<int>(suffix.size()));
-  if (fd < 0) throw std::runtime_error("mkstemps failed for " + pattern);
-  ::close(fd);
-  return pattern;
-}
-
-/// Writes `text` to a fresh temporary file and returns its path.
-inline std::string writeTempFile(const std::string& stem, const std::string& suffix,
-                                 const std::string& text) {
-  const std::string path = uniqueTempFile(stem, suffix);
-  std::ofstream(path) << text;
-  return path;
-}
 
 /// Runs `cgrasp ARGS` (ARGS as a shell would split them). With `timeout_seconds` > 0 a
 /// run that takes longer is killed and its code is 124 (coreutils' timeout).

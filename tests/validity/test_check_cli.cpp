@@ -64,6 +64,7 @@ TEST_CASE("cgrasp check reports validity, clearance and hits per configuration")
 TEST_CASE("cgrasp check names self-contact, with an arm file relative to the scene") {
   const auto dir = std::filesystem::temp_directory_path() / "cgrasp_check_self";
   std::filesystem::create_directories(dir);
+  cgrasp::test::removeAtExit(dir.string());
   std::ofstream(dir / "curly.yaml") << R"(name: curly
 sections:
   - {kappa: [-12, 12], length: [0.2, 0.5], radius: 0.04}

@@ -6,6 +6,7 @@
 #include "cgrasp/kinematics/ArmFile.h"
 #include "cgrasp/validity/ExactPlanarChecker.h"
 #include "cgrasp/validity/Scene.h"
+#include "support/TempFiles.h"
 
 using namespace cgrasp;
 
@@ -119,6 +120,7 @@ TEST_CASE("the physical keys of §10 default, parse, round-trip and are validate
 TEST_CASE("an arm path is relative to the scene file") {
   const auto dir = std::filesystem::temp_directory_path() / "cgrasp_scene_test";
   std::filesystem::create_directories(dir / "arms");
+  cgrasp::test::removeAtExit(dir.string());
   std::filesystem::copy_file(std::string(CGRASP_SOURCE_DIR) + "/data/arms/octarm.yaml",
                              dir / "arms" / "mine.yaml",
                              std::filesystem::copy_options::overwrite_existing);
