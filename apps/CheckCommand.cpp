@@ -35,9 +35,6 @@ int runCheck(const CheckOptions& o) {
       throw InputError("--excess: only for --checker fcl (the exact checker has none)");
     checker = std::make_unique<ExactPlanarChecker>(scene);
   } else if (o.checker == "fcl") {
-    if (!(o.excess > 0.0) || !std::isfinite(o.excess)) {
-      throw InputError("--excess: must be a positive number of metres");
-    }
     checker = std::make_unique<FclChecker>(scene, FclCheckerOptions{o.excess});
   } else {
     throw InputError("--checker: unknown checker '" + o.checker + "' (exact, fcl)");

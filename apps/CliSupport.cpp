@@ -21,15 +21,16 @@ void printJson(const nlohmann::json& j, bool pretty) {
   std::cout << (pretty ? j.dump(2) : j.dump()) << '\n';
 }
 
-void requireDistinctOutput(const std::string& option, const std::string& output,
-                           const std::vector<std::pair<std::string, std::string>>& inputs) {
-  if (output.empty()) return;
+void requireDistinctOutputs(const std::vector<std::pair<std::string, std::string>>& outputs,
+                            const std::vector<std::pair<std::string, std::string>>& inputs) {
   std::error_code ec;
-  for (const auto& [what, input] : inputs) {
-    if (input.empty()) continue;
-    if (std::filesystem::equivalent(output, input, ec) && !ec) {
-      throw InputError(option + ": " + output + " is also the " + what +
-                       " it reads; write it elsewhere");
+  for (const auto& [option, output] : outputs) {
+    if (output.empty()) continue;
+    for (const auto& [what, input] : inputs) {
+      if (!input.empty() && std::filesystem::equivalent(output, input, ec) && !ec) {
+        throw InputError(option + ": " + output + " is also the " + what +
+                         " it reads; write it elsewhere");
+      }
     }
   }
 }

@@ -29,11 +29,12 @@ void printJson(const nlohmann::json& j, bool pretty = false);
 /// A CLI11 check for a seed (an unsigned integer): names the option and the value, where
 /// CLI11 would wrap "-1" round to 2^64 - 1.
 CLI::Validator seedValidator();
-/// Throws InputError "<option>: <output> is also the <input> it reads" when the output file
+/// Throws InputError "<option>: <output> is also the <input> it reads" when an output file
 /// already exists as one of the inputs (a report written over its own plan, an overlay
-/// over its depth frame). `inputs` pairs a description with a path; empty paths are skipped.
-void requireDistinctOutput(const std::string& option, const std::string& output,
-                           const std::vector<std::pair<std::string, std::string>>& inputs);
+/// over its depth frame). `outputs` pairs an option with a path, `inputs` a description
+/// with a path; empty paths are skipped.
+void requireDistinctOutputs(const std::vector<std::pair<std::string, std::string>>& outputs,
+                            const std::vector<std::pair<std::string, std::string>>& inputs);
 /// A CLI11 check that the value is a finite number in [lo, hi], naming option and value
 /// (CLI::Range lets NaN through: every comparison with it is false).
 CLI::Validator rangeOf(double lo, double hi);

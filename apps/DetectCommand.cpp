@@ -51,11 +51,9 @@ std::string armReference(const std::string& arm) {
 }
 
 int runDetect(const DetectOptions& o) {
-  for (const auto& [option, output] :
-       {std::pair<std::string, std::string>{"--overlay", o.overlay}, {"--scene-out", o.scene_out}})
-    requireDistinctOutput(
-        option, output,
-        {{"depth image", o.depth}, {"camera file", o.camera}, {"colour image", o.rgb}});
+  requireDistinctOutputs(
+      {{"--overlay", o.overlay}, {"--scene-out", o.scene_out}},
+      {{"depth image", o.depth}, {"camera file", o.camera}, {"colour image", o.rgb}});
   using namespace perception;
   const CameraModel camera = loadCamera(o.camera);
   const DepthImage depth = readDepthImage(o.depth, camera.depth_scale);

@@ -52,9 +52,8 @@ FollowReport drive(ArmInterface& arm, FollowerClock& clock, const FollowerOption
 }
 
 int runExecute(const ExecuteOptions& o) {
-  for (const auto& [option, output] :
-       {std::pair<std::string, std::string>{"--csv", o.csv}, {"--trajectory", o.trajectory_json}})
-    requireDistinctOutput(option, output, {{"scene", o.scene}, {"path", o.path}});
+  requireDistinctOutputs({{"--csv", o.csv}, {"--trajectory", o.trajectory_json}},
+                         {{"scene", o.scene}, {"path", o.path}});
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   if (o.sim && !o.udp.empty()) throw InputError("--sim and --udp: choose one arm");
   if (o.fast && !o.sim) throw InputError("--fast needs --sim");

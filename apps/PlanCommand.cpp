@@ -31,12 +31,8 @@ struct PlanOptions {
 };
 
 int runPlan(const PlanOptions& o) {
-  requireDistinctOutput("--svg", o.svg, {{"scene", o.scene}});
+  requireDistinctOutputs({{"--svg", o.svg}}, {{"scene", o.scene}});
   if (o.seed >= 0) ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o.seed));
-  if (!(o.time > 0.0) || !std::isfinite(o.time)) {
-    throw InputError("--time: expected a positive number of seconds, got " +
-                     std::to_string(o.time));
-  }
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   Scene scene = loadScene(o.scene);
   const auto t0 = std::chrono::steady_clock::now();

@@ -142,9 +142,8 @@ std::vector<std::string> frameFiles(const std::string& dir) {
 
 /// The --report page: what was detected, planned in, planned and executed.
 int runRun(const RunOptions& o) {
-  for (const auto& [option, output] :
-       {std::pair<std::string, std::string>{"--report", o.report}, {"--scene-out", o.scene_out}})
-    requireDistinctOutput(option, output, {{"depth image", o.depth}, {"camera file", o.camera}});
+  requireDistinctOutputs({{"--report", o.report}, {"--scene-out", o.scene_out}},
+                         {{"depth image", o.depth}, {"camera file", o.camera}});
   if (o.seed >= 0) ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o.seed));
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const int backends = (o.sim ? 1 : 0) + (o.physics ? 1 : 0) + (o.udp.empty() ? 0 : 1);
@@ -161,8 +160,6 @@ int runRun(const RunOptions& o) {
     frames = frameFiles(o.frames);
     if (o.physics)
       throw InputError("--frames: the physics back end cannot replan (use --sim or --udp)");
-    if (!(o.frame_period > 0.0) || !std::isfinite(o.frame_period))
-      throw InputError("--frame-period: expected seconds > 0");
   }
   if (o.depth.empty() && frames.empty()) throw InputError("--depth: a depth frame is required");
   const std::string first = o.depth.empty() ? frames.front() : o.depth;
@@ -184,7 +181,6 @@ int runRun(const RunOptions& o) {
   request.obstacle_margin = o.margin;
   request.delay = o.delay;
   request.plan.time = o.time;
-  if (!(o.time > 0.0) || !std::isfinite(o.time)) throw InputError("--time: expected seconds > 0");
 
   std::unique_ptr<ArmInterface> arm;
   std::unique_ptr<FollowerClock> clock;

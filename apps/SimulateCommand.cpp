@@ -25,9 +25,8 @@ struct SimulateOptions {
 };
 
 int runSimulate(const SimulateOptions& o) {
-  for (const auto& [option, output] :
-       {std::pair<std::string, std::string>{"--svg", o.svg}, {"--plot", o.plot}})
-    requireDistinctOutput(option, output, {{"scene", o.scene}, {"path", o.path}});
+  requireDistinctOutputs({{"--svg", o.svg}, {"--plot", o.plot}},
+                         {{"scene", o.scene}, {"path", o.path}});
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   validateSimulationOptions(o.sim);
   const Scene scene = loadScene(o.scene);

@@ -30,10 +30,6 @@ struct ViewOptions {
   double ramp = 0.5;
 };
 
-std::string readText(const std::string& path, const char* what) {
-  return readInputFile(path, what);
-}
-
 double finiteNumber(const nlohmann::json& j, const std::string& where) {
   if (!j.is_number()) throw InputError(where + ": expected a number, got " + j.dump());
   const double v = j.get<double>();
@@ -99,7 +95,7 @@ void requireKnownKeys(const nlohmann::json& j, const std::string& where,
 
 void readTrajectoryJson(const std::string& path, const Arm& arm, ReportContent& content) {
   const int sections = arm.sectionCount();
-  const nlohmann::json j = detail::parseJson(readText(path, "trajectory file"), path);
+  const nlohmann::json j = detail::parseJson(readInputFile(path, "trajectory file"), path);
   if (!j.is_object() || !j.contains("points") || !j["points"].is_array()) {
     throw InputError(path + ": points: expected a list of timed setpoints");
   }
@@ -171,7 +167,7 @@ void readTrajectoryJson(const std::string& path, const Arm& arm, ReportContent& 
 /// States as CSV in the columns `execute --csv` writes: time, kappa1, length1, ... (further
 /// columns such as phi and rates are read past).
 std::vector<TimedConfiguration> readStatesCsv(const std::string& path, int sections) {
-  std::istringstream text(readText(path, "states file"));
+  std::istringstream text(readInputFile(path, "states file"));
   std::string line;
   if (!std::getline(text, line)) throw InputError(path + ": empty, expected a header line");
   std::vector<std::string> header;
@@ -246,18 +242,15 @@ std::string fixed(double value, int digits, const char* unit) {
 }
 
 int runView(const ViewOptions& o) {
-  requireDistinctOutput("--out", o.out,
-                        {{"scene", o.scene},
-                         {"plan", o.plan},
-                         {"trajectory", o.trajectory},
-                         {"measured states", o.measured}});
-  requireOption(o.period, o.period > 0.0, "--period", "expected seconds > 0");
-  requireOption(o.ramp, o.ramp > 0.0, "--ramp", "expected seconds > 0");
+  requireDistinctOutputs({{"--out", o.out}}, {{"scene", o.scene},
+                                              {"plan", o.plan},
+                                              {"trajectory", o.trajectory},
+                                              {"measured states", o.measured}});
   ReportContent content(loadScene(o.scene));
   const Arm& arm = content.scene.arm;
   if (arm.isSpatial()) throw InputError(o.scene + ": arm: the viewer draws planar arms only");
   const int sections = arm.sectionCount();
-  const std::string plan_text = readText(o.plan, "plan file");
+  const std::string plan_text = readInputFile(o.plan, "plan file");
   const nlohmann::json plan = detail::parseJson(plan_text, o.plan);
   content.path = parseConfigurations(plan_text, o.plan, arm);
   if (content.path.empty()) throw InputError(o.plan + ": path: no configurations");

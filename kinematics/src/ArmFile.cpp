@@ -97,14 +97,21 @@ class ArmParser : private detail::YamlReader {
     spec.radius = number(node["radius"], where + ".radius");
     if (spec.radius < 0.0) fail(where + ".radius", "must not be negative");
     if (node["phi"]) spec.phi = range(node["phi"], where + ".phi");
-    auto rate = [&](const char* key, double& out) {
+    // An optional number kept to [lo, hi]. Actuation rates this slow are unit mistakes (a
+    // path would take years to follow); physical values this far out make MuJoCo's
+    // integration stall or blow up rather than model any arm.
+    auto bounded = [&](const char* key, double& out, double lo, double hi, const char* unit) {
       if (!node[key]) return;
       out = number(node[key], where + "." + key);
-      if (out <= 0.0) fail(where + "." + key, "must be positive");
+      if (!(out >= lo && out <= hi)) {
+        std::ostringstream message;
+        message << "must be in [" << lo << ", " << hi << "] " << unit << ", got " << out;
+        fail(where + "." + key, message.str());
+      }
     };
-    rate("kappa_rate", spec.kappa_rate);
-    rate("length_rate", spec.length_rate);
-    rate("phi_rate", spec.phi_rate);
+    bounded("kappa_rate", spec.kappa_rate, 1e-6, 1e6, "1/(m s)");
+    bounded("length_rate", spec.length_rate, 1e-6, 1e6, "m/s");
+    bounded("phi_rate", spec.phi_rate, 1e-6, 1e6, "rad/s");
     auto delay = [&](const char* key, double& out) {
       if (!node[key]) return;
       out = number(node[key], where + "." + key);
@@ -112,23 +119,8 @@ class ArmParser : private detail::YamlReader {
     };
     delay("time_constant", spec.time_constant);
     delay("dead_time", spec.dead_time);
-    rate("bending_stiffness", spec.bending_stiffness);
-    rate("mass", spec.mass);
-    // Physical plausibility for the physics model: values this far out make MuJoCo's
-    // integration stall or blow up rather than model any arm.
-    auto within = [&](const char* key, double value, double lo, double hi, const char* unit) {
-      if (!(value >= lo && value <= hi)) {
-        std::ostringstream message;
-        message << "must be in [" << lo << ", " << hi << "] " << unit << ", got " << value;
-        fail(where + "." + key, message.str());
-      }
-    };
-    // Actuation rates this slow are unit mistakes: a path would take years to follow.
-    within("kappa_rate", spec.kappa_rate, 1e-6, 1e6, "1/(m s)");
-    within("length_rate", spec.length_rate, 1e-6, 1e6, "m/s");
-    within("phi_rate", spec.phi_rate, 1e-6, 1e6, "rad/s");
-    within("bending_stiffness", spec.bending_stiffness, 1e-3, 1e6, "N m^2");
-    within("mass", spec.mass, 1e-3, 1e3, "kg");
+    bounded("bending_stiffness", spec.bending_stiffness, 1e-3, 1e6, "N m^2");
+    bounded("mass", spec.mass, 1e-3, 1e3, "kg");
     if (const YAML::Node poly = node["coupled_limits"]) {
       const std::string key = where + ".coupled_limits";
       if (!poly.IsSequence()) fail(key, "expected a list of [kappa, length] vertices");

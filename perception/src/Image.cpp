@@ -19,10 +19,6 @@ namespace {
   throw InputError(source + ": " + problem);
 }
 
-std::string readFile(const std::string& path, const char* what) {
-  return readInputFile(path, what);
-}
-
 void writeFile(const std::string& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary);
   if (!out) fail(path, "cannot write the file");
@@ -260,7 +256,7 @@ DepthImage parseDepthImage(const std::string& bytes, const std::string& source,
 }
 
 DepthImage readDepthImage(const std::string& path, double depth_scale) {
-  return parseDepthImage(readFile(path, "depth image"), path, depth_scale);
+  return parseDepthImage(readInputFile(path, "depth image"), path, depth_scale);
 }
 
 void writeDepthPgm(const std::string& path, const DepthImage& image, double depth_scale) {
@@ -338,7 +334,7 @@ RgbImage parsePpm(const std::string& bytes, const std::string& source) {
 }
 
 RgbImage readPpm(const std::string& path) {
-  return parsePpm(readFile(path, "colour image"), path);
+  return parsePpm(readInputFile(path, "colour image"), path);
 }
 
 void writePpm(const std::string& path, const RgbImage& image) {
@@ -357,7 +353,7 @@ RgbImage parseColorImage(const std::string& bytes, const std::string& source) {
 }
 
 RgbImage readColorImage(const std::string& path) {
-  return parseColorImage(readFile(path, "colour image"), path);
+  return parseColorImage(readInputFile(path, "colour image"), path);
 }
 
 void writePng(const std::string& path, const RgbImage& image) {

@@ -51,18 +51,14 @@ GraspConnect::~GraspConnect() {
   freeGoals();
 }
 
-void GraspConnect::setProblemDefinition(const ob::ProblemDefinitionPtr& pdef) {
-  ob::Planner::setProblemDefinition(pdef);
-  if (search_) search_->setProblemDefinition(pdef);
-}
-
 void GraspConnect::setup() {
   ob::Planner::setup();
   continuum_ = dynamic_cast<const ContinuumStateSpace*>(si_->getStateSpace().get());
   sampler_ = si_->allocStateSampler();
-  // The search phase's RRT-Connect is made when a plan first needs it (search()): most
-  // plans end in the direct phase, and its set-up (range, two nearest-neighbour trees)
-  // would be a tenth of their planning time.
+  // The search phase's RRT-Connect, with a problem of its own (roots at the approach ends),
+  // is made when a plan first needs it (search()): most plans end in the direct phase,
+  // and its set-up (range, two nearest-neighbour trees) is code a fresh process would
+  // otherwise run cold for nothing.
   search_.reset();
 }
 

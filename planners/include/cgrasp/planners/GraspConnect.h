@@ -53,7 +53,6 @@ class GraspConnect : public ompl::base::Planner {
   void clear() override;
   void setup() override;
   void getPlannerData(ompl::base::PlannerData& data) const override;
-  void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
 
   /// Nearest goals whose approach from the start is tried.
   void setDirectAttempts(unsigned int n) { direct_attempts_ = n; }
