@@ -23,6 +23,10 @@ set(CGRASP_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -W
 if(CGRASP_WERROR)
   list(APPEND CGRASP_WARNING_FLAGS -Werror)
 endif()
+# Calls between a library's own functions bind inside it, not through its PLT: nothing
+# interposes cgrasp's symbols, and a fresh `cgrasp plan` then resolves (lazily, at first
+# call) and jumps through far fewer stubs (docs/BENCHMARKS.md, "Session 14").
+set(CGRASP_CODEGEN_FLAGS -fno-semantic-interposition)
 if(CGRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -21,7 +21,7 @@ add_executable(cgrasp ${CGRASP_APP_SUPPORT})
 target_include_directories(cgrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(cgrasp PRIVATE cgrasp::cgrasp nlohmann_json::nlohmann_json CLI11::CLI11)
-target_compile_options(cgrasp PRIVATE ${CGRASP_WARNING_FLAGS})
+target_compile_options(cgrasp PRIVATE ${CGRASP_WARNING_FLAGS} ${CGRASP_CODEGEN_FLAGS})
 if(CGRASP_HAVE_PHYSICS)
   target_compile_definitions(cgrasp PRIVATE CGRASP_HAVE_PHYSICS)
 endif()

@@ -14,7 +14,7 @@ function(cgrasp_add_module name)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(cgrasp_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
-  target_compile_options(cgrasp_${name} PRIVATE ${CGRASP_WARNING_FLAGS})
+  target_compile_options(cgrasp_${name} PRIVATE ${CGRASP_WARNING_FLAGS} ${CGRASP_CODEGEN_FLAGS})
   install(TARGETS cgrasp_${name} EXPORT cgraspTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
