@@ -1,9 +1,11 @@
 // Force closure and quality of one grasping configuration (goals/ForceClosure.h), target
 // < 100 us per OctArm configuration: contacts, wrenches, Qhull's hull and the verdict.
 // Grasps of a cylinder (wrap 1.2, spread over every feasible family) and the goal
-// configurations of two polygon scenes (wrap 0.5, vertex contacts).
+// configurations of two polygon scenes (wrap 0.5, vertex contacts); and the enclosure bound
+// alone on those.
 #include <benchmark/benchmark.h>
 
+#include "cgrasp/goals/EnclosureBound.h"
 #include "cgrasp/goals/ForceClosure.h"
 #include "cgrasp/goals/GraspCases.h"
 #include "cgrasp/kinematics/ArmFile.h"
@@ -76,6 +78,38 @@ BENCHMARK_CAPTURE(BM_EvaluateGraspScene, op1_hexagon, "op1_grasp_lift.yaml", fal
 BENCHMARK_CAPTURE(BM_EvaluateGraspScene, op1_hexagon_as_goal, "op1_grasp_lift.yaml", true)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_EvaluateGraspScene, demo_as_goal, "demo.yaml", true)
+    ->Unit(benchmark::kMicrosecond);
+
+// The enclosure bound alone (goals/EnclosureBound.h), what the goal's ratings run first on
+// every free grasp to skip the contact analysis: on grasps spread over every family that
+// wraps a scene target's enclosing circle (grown by the tube) at the scene's wrap.
+static void BM_EnclosureBoundScene(benchmark::State& state, const char* file) {
+  const Scene scene = loadScene(std::string(CGRASP_SOURCE_DIR) + "/data/scenes/" + file);
+  const SceneObject& target = scene.targetObject();
+  const ObjectFrame frame = objectFrame(target);
+  GraspOptions o;
+  o.wrap = scene.wrap;
+  const std::vector<GraspConfiguration> grasps = spread(solveGrasps(
+      scene.arm, ObjectCircle{frame.reference, frame.radius + scene.arm.section(2).radius}, o));
+  if (grasps.empty()) {
+    state.SkipWithError("no grasp");
+    return;
+  }
+  const EnclosureBound bound(target, frame);
+  size_t i = 0, ruled_out = 0, calls = 0;
+  for (auto _ : state) {
+    const bool ruled = bound.ruledOut(scene.arm, grasps[i++ % grasps.size()].q);
+    ruled_out += ruled ? 1 : 0;
+    ++calls;
+    benchmark::DoNotOptimize(ruled);
+  }
+  state.counters["configurations"] = static_cast<double>(grasps.size());
+  state.counters["ruled_out_share"] = static_cast<double>(ruled_out) / static_cast<double>(calls);
+}
+BENCHMARK_CAPTURE(BM_EnclosureBoundScene, op1_hexagon, "op1_grasp_lift.yaml")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_EnclosureBoundScene, op2, "op2_avoid_two.yaml")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_EnclosureBoundScene, op3, "op3_grasp_avoid.yaml")
     ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -1,6 +1,7 @@
 #include "cgrasp/goals/EnclosureBound.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -78,6 +79,9 @@ EnclosureBound::EnclosureBound(const SceneObject& target, const ObjectFrame& fra
     // Counter-clockwise: the interior is to the left of each edge.
     normals_.push_back(angleOf(Eigen::Vector2d(-ab.y(), ab.x())));
   }
+  for (size_t i = 0; i < n; ++i) normal_order_.push_back(i);
+  std::sort(normal_order_.begin(), normal_order_.end(),
+            [this](size_t a, size_t b) { return normals_[a] < normals_[b]; });
   // A vertex's normals lie between its edges' normals; only where those are half a turn
   // apart could that stretch hold the widest gap (header comment).
   decidable_ = true;
@@ -147,7 +151,10 @@ bool EnclosureBound::polygonRuledOut(const Arm& arm, const Configuration& q,
   if ((base_point - frame_.reference).squaredNorm() <= frame_.radius * frame_.radius &&
       detail::insidePolygon(vertices_, base_point))
     return false;
-  std::vector<char> edge_near(n, 0);
+  // The goal rates every free grasp with this: no allocation for outlines of up to 64 edges.
+  std::array<char, 64> edge_near_small{};
+  std::vector<char> edge_near_large(n > edge_near_small.size() ? n : 0, 0);
+  char* edge_near = n > edge_near_small.size() ? edge_near_large.data() : edge_near_small.data();
   // Each section is cut into chords whose arcs stray at most `sagitta` from them, so every
   // backbone point lies within that of the chord polyline.
   const double sagitta_cap = std::max(options_.chord_sagitta, 1e-6);
@@ -164,7 +171,7 @@ bool EnclosureBound::polygonRuledOut(const Arm& arm, const Configuration& q,
     const double slack = bend * h * h / 8.0 + kSampleSlack;
     const double reach = arm.section(i).radius + contacts_.contact_tolerance + slack;
     const double reach2 = reach * reach;
-    const double undecided2 = (slack + kClearance) * (slack + kClearance);
+    const double undecided = slack + kClearance, undecided2 = undecided * undecided;
     const double circle_reach = frame_.radius + reach;
     const PlanarPose& base = tips[i];
     Eigen::Vector2d chord = h * sinc(0.5 * kappa * h) * tangentAt(base.heading + 0.5 * kappa * h);
@@ -181,7 +188,16 @@ bool EnclosureBound::polygonRuledOut(const Arm& arm, const Configuration& q,
           // other's middle is far from it.
           const double apart = half_length + edge_half_lengths_[e] + reach;
           if ((middle - edge_middles_[e]).squaredNorm() > apart * apart) continue;
-          const double d2 = segmentDistance2(a, b, vertices_[e], vertices_[(e + 1) % n]);
+          const Eigen::Vector2d& from = vertices_[e];
+          const Eigen::Vector2d& to = vertices_[(e + 1) % n];
+          // A chord whose ends lie on one side of the edge's line, both farther from it than
+          // the distance that could still change something (the reach, or for an edge already
+          // collected only the undecided band), is that far from the whole edge: most of a
+          // wrap's chords, which follow the outline at about the tube radius.
+          const double limit = (edge_near[e] ? undecided : reach) * 2.0 * edge_half_lengths_[e];
+          const double ca = cross(from, to, a), cb = cross(from, to, b);
+          if ((ca > limit && cb > limit) || (ca < -limit && cb < -limit)) continue;
+          const double d2 = segmentDistance2(a, b, from, to);
           // On or almost on the outline (the normal there is a quotient of rounding
           // errors), or crossing it: undecided.
           if (d2 <= undecided2) return false;
@@ -192,18 +208,33 @@ bool EnclosureBound::polygonRuledOut(const Arm& arm, const Configuration& q,
       chord = Eigen::Vector2d(c * chord.x() - sn * chord.y(), sn * chord.x() + c * chord.y());
     }
   }
-  std::vector<Eigen::Vector2d> arcs;
-  for (size_t e = 0; e < n; ++e) {
-    if (edge_near[e]) arcs.emplace_back(normals_[e], 0.0);
+  // widestGap of the collected normals (points on the circle of directions), in the order
+  // sorted once at construction.
+  double gap = 0.0, first = 0.0, last = 0.0;
+  bool any = false;
+  for (size_t e : normal_order_) {
+    if (!edge_near[e]) continue;
+    if (any) {
+      gap = std::max(gap, normals_[e] - last);
+    } else {
+      first = normals_[e];
+      any = true;
+    }
+    last = normals_[e];
   }
-  return widestGap(arcs) >= kPi - options_.enclosure_margin + kAngleSlack;
+  const double widest = any ? std::max(gap, first + kTwoPi - last) : kTwoPi;
+  return widest >= kPi - options_.enclosure_margin + kAngleSlack;
 }
 
 bool EnclosureBound::ruledOut(const Arm& arm, const Configuration& q) const {
   if (!decidable_) return false;
-  std::vector<PlanarPose> tips(static_cast<size_t>(q.sections()) + 1);
-  planarTips(q, tips.data());
-  return circle_ ? circleRuledOut(arm, q, tips.data()) : polygonRuledOut(arm, q, tips.data());
+  // The tips of an arm of up to 7 sections on the stack.
+  const size_t count = static_cast<size_t>(q.sections()) + 1;
+  std::array<PlanarPose, 8> tips_small;
+  std::vector<PlanarPose> tips_large(count > tips_small.size() ? count : 0);
+  PlanarPose* tips = count > tips_small.size() ? tips_large.data() : tips_small.data();
+  planarTips(q, tips);
+  return circle_ ? circleRuledOut(arm, q, tips) : polygonRuledOut(arm, q, tips);
 }
 
 bool enclosureRuledOut(const Arm& arm, const Configuration& q, const SceneObject& target,

@@ -289,3 +289,51 @@ TEST_CASE("enclosure bound: random arms beside random polygons, bent either way"
   // Random arms often press into the outline, where the bound is undecided by design.
   CHECK(beside.ruled_out > beside.open / 3);
 }
+
+TEST_CASE("enclosure bound: a backbone that runs almost onto a side it came near is undecided") {
+  // Sections 1 and 2 straight on one line, a side of a box slanting towards them: section 1
+  // ends 5 mm from its line (within reach: the side is collected), section 2 ends 50 um from
+  // it, on the same side. There the contact normal is a quotient of rounding errors, so the
+  // bound must not decide, though the side's normal alone leaves the widest gap.
+  const Arm arm = loadArm("octarm");
+  Configuration q(3);
+  q.kappa << 0.0, 0.0, -10.0;  // section 3 turns away from the side
+  q.length << 0.3, 0.3, 0.1;
+  PlanarPose tips[4];
+  planarTips(q, tips);
+  const V u = (tips[2].point - tips[0].point).normalized();
+  const V n(-u.y(), u.x());
+  const V from = tips[1].point + 5e-3 * n, to = tips[2].point + 5e-5 * n;
+  const V along = (to - from).normalized();
+  // The side runs on past section 2's end, where section 3 has turned away from it: only
+  // this side comes that near.
+  const V e0 = from - 0.1 * along, e1 = to + 0.02 * along;
+  std::vector<V> box{e0, e1, e1 + 0.1 * n, e0 + 0.1 * n};
+  const SceneObject target = SceneObject::makePolygon("box", box);
+  const ObjectFrame frame = objectFrame(target);
+  CHECK_FALSE(enclosureRuledOut(arm, q, target, frame, {}));
+  // Held 1 cm off, the same side is collected and the bound decides: not enclosing.
+  for (V& v : box) v += 1e-2 * n;
+  const SceneObject off = SceneObject::makePolygon("box", box);
+  CHECK(enclosureRuledOut(arm, q, off, objectFrame(off), {}));
+}
+
+TEST_CASE("enclosure bound: an outline of more than 64 sides decides as its disc does") {
+  // The disc of the first test as a 96-gon (each side 0.05 mm inside the disc's outline):
+  // the bound keeps more than 64 sides' flags, and decides both wraps as before.
+  const Arm arm = loadArm("octarm");
+  const double r3 = arm.section(2).radius;
+  const double kappa3 = 1.0 / 0.08;
+  const V c = wrapCentre(kappa3);
+  std::vector<V> outline;
+  for (int i = 0; i < 96; ++i) {
+    const double a = 2.0 * kPi * i / 96;
+    outline.push_back(c + (0.08 - r3) * V(std::cos(a), std::sin(a)));
+  }
+  const SceneObject polygon = SceneObject::makePolygon("96-gon", outline);
+  const ObjectFrame frame = objectFrame(polygon);
+  CHECK(enclosureRuledOut(arm, straightArm(kappa3, 0.08 * 2.0 * kPi / 3.0), polygon, frame, {}));
+  const Configuration around = straightArm(kappa3, 0.08 * 4.0 * kPi / 3.0);
+  REQUIRE(evaluateGrasp(arm, around, polygon, 0.0).enclosure);
+  CHECK_FALSE(enclosureRuledOut(arm, around, polygon, frame, {}));
+}

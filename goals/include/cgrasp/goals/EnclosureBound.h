@@ -77,7 +77,8 @@ class EnclosureBound {
   std::vector<Eigen::Vector2d> vertices_;      // counter-clockwise (SceneObject::outline)
   std::vector<Eigen::Vector2d> edge_middles_;  // of vertex i to vertex i + 1
   std::vector<double> edge_half_lengths_;
-  std::vector<double> normals_;  // inward normal of edge i, as an angle in [0, 2 pi)
+  std::vector<double> normals_;            // inward normal of edge i, as an angle in [0, 2 pi)
+  std::vector<std::size_t> normal_order_;  // the edges by their normal's angle
 };
 
 /// EnclosureBound(target, frame, contacts, options).ruledOut(arm, q), for one question.
