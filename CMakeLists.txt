@@ -26,7 +26,10 @@ endif()
 # Calls between a library's own functions bind inside it, not through its PLT: nothing
 # interposes cgrasp's symbols, and a fresh `cgrasp plan` then resolves (lazily, at first
 # call) and jumps through far fewer stubs (docs/BENCHMARKS.md, "Session 14").
-set(CGRASP_CODEGEN_FLAGS -fno-semantic-interposition)
+set(CGRASP_CODEGEN_FLAGS "")
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(CGRASP_CODEGEN_FLAGS -fno-semantic-interposition)
+endif()
 if(CGRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -46,11 +46,12 @@ double widestGap(std::vector<Eigen::Vector2d>& arcs) {
 }
 
 /// Squared distance between the segments [a, b] and [c, d]: 0 where they cross, else the
-/// nearest of an end to the other segment.
+/// nearest of an end to the other segment. `cda` and `cdb` are cross(c, d, a) and
+/// cross(c, d, b), which the caller has already computed for its cull.
 double segmentDistance2(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                        const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+                        const Eigen::Vector2d& c, const Eigen::Vector2d& d, double cda,
+                        double cdb) {
   const double abc = cross(a, b, c), abd = cross(a, b, d);
-  const double cda = cross(c, d, a), cdb = cross(c, d, b);
   if (((abc > 0.0 && abd < 0.0) || (abc < 0.0 && abd > 0.0)) &&
       ((cda > 0.0 && cdb < 0.0) || (cda < 0.0 && cdb > 0.0)))
     return 0.0;
@@ -197,7 +198,7 @@ bool EnclosureBound::polygonRuledOut(const Arm& arm, const Configuration& q,
           const double limit = (edge_near[e] ? undecided : reach) * 2.0 * edge_half_lengths_[e];
           const double ca = cross(from, to, a), cb = cross(from, to, b);
           if ((ca > limit && cb > limit) || (ca < -limit && cb < -limit)) continue;
-          const double d2 = segmentDistance2(a, b, from, to);
+          const double d2 = segmentDistance2(a, b, from, to, ca, cb);
           // On or almost on the outline (the normal there is a quotient of rounding
           // errors), or crossing it: undecided.
           if (d2 <= undecided2) return false;
