@@ -11,7 +11,9 @@ endif()
 option(CGRASP_WERROR "Treat warnings as errors" OFF)
 option(CGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CGRASP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+# Static by default: `cgrasp` is then one executable with no library of ours to load,
+# which a fresh process pays for in page faults (docs/BENCHMARKS.md, "Session 15").
+option(BUILD_SHARED_LIBS "Build shared libraries" OFF)
 option(CGRASP_WITH_PHYSICS "Build the MuJoCo physics module where MuJoCo is found" ON)
 include(CTest)
 include(GNUInstallDirs)
@@ -25,10 +27,11 @@ if(CGRASP_WERROR)
 endif()
 # Calls between a library's own functions bind inside it, not through its PLT: nothing
 # interposes cgrasp's symbols, and a fresh `cgrasp plan` then resolves (lazily, at first
-# call) and jumps through far fewer stubs (docs/BENCHMARKS.md, "Session 14").
+# call) and jumps through far fewer stubs (docs/BENCHMARKS.md, "Session 14"). One section
+# per function lets the linker lay out the command's hot code together (apps/hot_code).
 set(CGRASP_CODEGEN_FLAGS "")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set(CGRASP_CODEGEN_FLAGS -fno-semantic-interposition)
+  set(CGRASP_CODEGEN_FLAGS -fno-semantic-interposition -ffunction-sections)
 endif()
 if(CGRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -3,8 +3,8 @@
 #include "GraspCaseSupport.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "cgrasp/kinematics/PlanarPrimitives.h"
@@ -13,10 +13,13 @@
 namespace cgrasp::detail {
 
 std::string num(double v) {
+  // printf's %.4g is std::to_chars' general format at precision 4, and its code is what
+  // a process has already run (argument parsing formats numbers): libstdc++'s to_chars
+  // would be three more pages of code, faulted in by every analysis that reports a case
+  // it cannot reach.
   char buf[32];
-  const std::to_chars_result r =
-      std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 4);
-  return std::string(buf, r.ptr);
+  const int n = std::snprintf(buf, sizeof buf, "%.4g", v);
+  return std::string(buf, static_cast<size_t>(std::clamp(n, 0, static_cast<int>(sizeof buf) - 1)));
 }
 
 std::string interval(double lo, double hi) {
@@ -86,6 +89,12 @@ Range wrapLengths(const SectionSpec& spec, double kappa, double r, double wrap) 
   s.min = std::max(s.min, wrap * kPi * r);
   s.max = std::min(s.max, 2.0 * kPi * r);
   return s;
+}
+
+bool wrapFits(const SectionSpec& spec, double kappa, double r, double wrap) {
+  if (!spec.kappa.contains(kappa, 1e-12)) return false;
+  const Range s = admissibleLengths(spec, kappa);
+  return s.min <= s.max && s.max >= wrap * kPi * r - 1e-12 && s.min <= 2.0 * kPi * r + 1e-12;
 }
 
 std::string wrapProblem(const SectionSpec& spec, int section, double kappa, double r, double wrap) {

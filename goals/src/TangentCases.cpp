@@ -36,10 +36,12 @@ void solveTangentCases(const std::shared_ptr<const Arm>& arm, const ObjectCircle
   const int g = std::max(1, o.family_grid);
   const double r = cir.radius;
   Range s3[2];
-  std::string direction_problem[2];
+  // The reasons are written only when both directions fail: most arms wrap one way only,
+  // and formatting the other's numbers would cost every analysis that succeeds.
+  bool direction_fits[2];
   for (int direction = 0; direction < 2; ++direction) {
     const double sigma = wrapSign(direction);
-    direction_problem[direction] = wrapProblem(sec3, 3, -sigma / r, r, o.wrap);
+    direction_fits[direction] = wrapFits(sec3, -sigma / r, r, o.wrap);
     s3[direction] = wrapLengths(sec3, -sigma / r, r, o.wrap);
   }
   struct SearchBox {
@@ -109,7 +111,7 @@ void solveTangentCases(const std::shared_ptr<const Arm>& arm, const ObjectCircle
   const int gs = std::clamp(static_cast<int>(std::lround(g / aspect)), 1, 4 * g);
   const double hk0 = 0.5 * sec1.kappa.width() / gk, hs0 = 0.5 * sec1.length.width() / gs;
   for (int direction = 0; direction < 2; ++direction) {
-    if (!direction_problem[direction].empty()) continue;
+    if (!direction_fits[direction]) continue;
     for (int i = 0; i < gk; ++i) {
       for (int j = 0; j < gs; ++j) {
         probe(direction, 0, sec1.kappa.min + hk0 * (2 * i + 1), sec1.length.min + hs0 * (2 * j + 1),
@@ -225,9 +227,10 @@ void solveTangentCases(const std::shared_ptr<const Arm>& arm, const ObjectCircle
       report.feasible = true;
       report.families.push_back(
           makeTangentFamily(c + 1, arm, cir, o, s3, std::move(cells[c]), std::move(pts)));
-    } else if (!direction_problem[0].empty() && !direction_problem[1].empty()) {
-      report.reason = "clockwise wrap: " + direction_problem[0] +
-                      "; counter-clockwise wrap: " + direction_problem[1];
+    } else if (!direction_fits[0] && !direction_fits[1]) {
+      report.reason =
+          "clockwise wrap: " + wrapProblem(sec3, 3, -wrapSign(0) / r, r, o.wrap) +
+          "; counter-clockwise wrap: " + wrapProblem(sec3, 3, -wrapSign(1) / r, r, o.wrap);
     } else if (st.unresolved > 0) {
       report.reason = "unresolved: no configuration found in " + std::to_string(st.unresolved) +
                       " cells of (kappa1, s1) that the bounds could not exclude (refine_depth " +

@@ -164,7 +164,7 @@ PlanResult planGrasp(GraspProblem& problem, const PlanRequest& request) {
     return result;
   }
   describeGrasp(problem, *entry, &result);
-  result.length = path.length();
+  result.length = pathLength(problem, result.path);
   return result;
 }
 

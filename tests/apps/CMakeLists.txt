@@ -8,3 +8,10 @@ cgrasp_add_test(test_apps_viewer SOURCES test_viewer.cpp
   LIBS cgrasp::cgrasp nlohmann_json::nlohmann_json)
 target_compile_definitions(test_apps_viewer PRIVATE CGRASP_CHROMIUM="${CGRASP_CHROMIUM}"
   CGRASP_ARTIFACTS_DIR="${PROJECT_BINARY_DIR}/artifacts")
+
+# The hot-code layout list still names the executable's functions (apps/CMakeLists.txt).
+if(CGRASP_HAVE_GOLD_ORDERING)
+  add_test(NAME apps_hot_code_order COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:cgrasp>
+    -DORDER=${PROJECT_SOURCE_DIR}/apps/hot_code/order.txt -DNM=${CMAKE_NM}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_hot_code_order.cmake)
+endif()

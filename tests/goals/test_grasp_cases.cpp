@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
+#include <limits>
 #include <random>
+#include <set>
 
 #include "GraspCheck.h"
 #include "cgrasp/common/InputError.h"
@@ -326,4 +328,100 @@ TEST_CASE("sampling is uniform over a family's parameters") {
   }
   CHECK(sum / n ==
         Approx(0.5 * (cell.lo[0] + cell.hi[0])).margin(0.01 * (cell.hi[0] - cell.lo[0])));
+}
+
+namespace {
+
+bool sameGrasp(const GraspConfiguration& a, const GraspConfiguration& b) {
+  bool same = a.grasp_case == b.grasp_case && a.pair == b.pair &&
+              a.tangent_count == b.tangent_count && a.wrap_direction == b.wrap_direction &&
+              a.q.kappa == b.q.kappa && a.q.length == b.q.length && a.q.phi == b.q.phi;
+  for (size_t i = 0; i < a.points.size(); ++i) same = same && a.points[i] == b.points[i];
+  for (size_t i = 0; i < a.tangent_points.size(); ++i)
+    same = same && a.tangent_points[i] == b.tangent_points[i];
+  return same;
+}
+
+// The spread GraspFamily::enumerate documents, rebuilt from the public sampler: the
+// representative, then per_pick x k + extra draws of 16 tries each from a generator seeded
+// with `seed`; then greedy farthest-point picks in (kappa, length) scaled by their ranges.
+void requireSpreadAsDocumented(const GraspFamily& f, int k, std::uint64_t seed) {
+  const int per_pick = 2, extra = 4;
+  std::vector<GraspConfiguration> candidates{f.representative()};
+  std::mt19937_64 rng(seed);
+  GraspConfiguration g;
+  for (int i = 0; i < per_pick * k + extra; ++i) {
+    if (f.sample(rng, &g, 16)) candidates.push_back(g);
+  }
+  const int n = candidates.front().q.sections();
+  std::vector<Eigen::VectorXd> points;
+  for (const auto& c : candidates) {
+    Eigen::VectorXd p(2 * n);
+    p << c.q.kappa, c.q.length;
+    points.push_back(p);
+  }
+  Eigen::VectorXd lo = points.front(), hi = points.front();
+  for (const auto& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  auto scaled = [&](const Eigen::VectorXd& p) {
+    Eigen::VectorXd out(p.size());
+    for (Eigen::Index j = 0; j < p.size(); ++j) {
+      const double w = hi[j] - lo[j];
+      out[j] = w > 1e-12 ? (p[j] - lo[j]) / w : 0.0;
+    }
+    return out;
+  };
+  const std::vector<GraspConfiguration> spread = f.enumerate(k, seed, per_pick, extra);
+  REQUIRE(spread.size() == std::min<size_t>(static_cast<size_t>(k), candidates.size()));
+  REQUIRE(sameGrasp(spread.front(), candidates.front()));
+  std::vector<Eigen::VectorXd> picked{scaled(points.front())};
+  for (size_t s = 1; s < spread.size(); ++s) {
+    // The farthest candidate from those picked so far, and spread[s] is that candidate.
+    size_t best = 0;
+    double best_d = -1.0;
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      double d = std::numeric_limits<double>::infinity();
+      for (const auto& p : picked) d = std::min(d, (scaled(points[i]) - p).squaredNorm());
+      if (d > best_d) {
+        best_d = d;
+        best = i;
+      }
+    }
+    REQUIRE(sameGrasp(spread[s], candidates[best]));
+    picked.push_back(scaled(points[best]));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a family's spread is the farthest-point selection among its seeded samples") {
+  // The circles a case-1 and a case-5 configuration wrap (tangent families over three
+  // parameters, on-circle ones over two) and a tangent pair (families over one).
+  const Arm arm = loadArm("octarm");
+  GraspOptions o;
+  o.wrap = 0.5;
+  const Configuration q1{{-1.0, 3.5, -4.0}, {0.35, 0.35, 0.50}};
+  const Configuration q5{{-1.0, 3.5, 3.5}, {0.35, 0.40, 0.50}};
+  const Configuration q7{{-1.0, 3.5, 6.0}, {0.35, 0.35, 0.45}};
+  const auto t1 = planarTips(q1), t5 = planarTips(q5), t7 = planarTips(q7);
+  GraspOptions pair_options;
+  pair_options.wrap = 1.0;
+  const std::vector<GraspSet> sets{
+      solveGrasps(arm, ObjectCircle{centreOf(t1[2], q1.kappa[2]), 0.25}, o),
+      solveGrasps(arm, ObjectCircle{centreOf(t5[1], 3.5), 1.0 / 3.5}, o),
+      solveGrasps(arm, ObjectCircle{centreOf(t7[1], 3.5), 1.0 / 3.5},
+                  ObjectCircle{centreOf(t7[2], 6.0), 1.0 / 6.0}, pair_options)};
+  std::set<int> dimensions;
+  for (const auto& set : sets) {
+    for (const auto& report : set.cases) {
+      for (const auto& f : report.families) {
+        dimensions.insert(f->dimension());
+        for (const int k : {1, 5, 40})
+          requireSpreadAsDocumented(*f, k, 17u + static_cast<unsigned>(k));
+      }
+    }
+  }
+  CHECK(dimensions == std::set<int>{1, 2, 3});
 }
