@@ -27,6 +27,18 @@ Range admissibleLengths(const SectionSpec& spec, double kappa) {
   return r;
 }
 
+namespace {
+
+// std::uniform_real_distribution<double>(0, 1) on a 64-bit engine, value for value: the
+// draw over 2^64, and the largest double below 1 where that rounds up to 1. libstdc++
+// works out the engine's range with long-double logarithms on every call, which made the
+// draws a fifth of a goal's set-up.
+double unitDraw(std::mt19937_64& rng) {
+  const double x = static_cast<double>(rng()) * 0x1.0p-64;
+  return x < 1.0 ? x : std::nextafter(1.0, 0.0);
+}
+}  // namespace
+
 void GraspFamily::setCells(std::vector<ParameterCell> cells) {
   cells_ = std::move(cells);
   cumulative_.clear();
@@ -37,32 +49,22 @@ void GraspFamily::setCells(std::vector<ParameterCell> cells) {
   }
 }
 
-bool GraspFamily::sampleParameters(std::mt19937_64& rng, int max_tries, int* sheet, double* params,
-                                   GraspConfiguration* out) const {
+bool GraspFamily::sample(std::mt19937_64& rng, GraspConfiguration* out, int max_tries) const {
   if (cells_.empty()) return false;
   const int d = dimension();
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int attempt = 0; attempt < max_tries; ++attempt) {
-    const double pick = unit(rng) * cumulative_.back();
+    const double pick = unitDraw(rng) * cumulative_.back();
     const size_t index = static_cast<size_t>(
         std::upper_bound(cumulative_.begin(), cumulative_.end(), pick) - cumulative_.begin());
     const ParameterCell& cell = cells_[std::min(index, cells_.size() - 1)];
+    double params[3];
     for (int j = 0; j < d; ++j) {
       const size_t k = static_cast<size_t>(j);
-      params[j] = cell.lo[k] + unit(rng) * (cell.hi[k] - cell.lo[k]);
+      params[j] = cell.lo[k] + unitDraw(rng) * (cell.hi[k] - cell.lo[k]);
     }
-    if (evaluate(cell.sheet, params, out)) {
-      *sheet = cell.sheet;
-      return true;
-    }
+    if (evaluate(cell.sheet, params, out)) return true;
   }
   return false;
-}
-
-bool GraspFamily::sample(std::mt19937_64& rng, GraspConfiguration* out, int max_tries) const {
-  int sheet = 0;
-  double params[3];
-  return sampleParameters(rng, max_tries, &sheet, params, out);
 }
 
 std::vector<GraspConfiguration> GraspFamily::enumerate(int k, std::uint64_t seed, int per_pick,
@@ -70,54 +72,34 @@ std::vector<GraspConfiguration> GraspFamily::enumerate(int k, std::uint64_t seed
   std::vector<GraspConfiguration> chosen;
   if (cells_.empty() || k <= 0) return chosen;
   // Candidates: the representative, then deterministic uniform samples. Distances are
-  // measured on (kappa, length) of all sections, each scaled by its sampled spread. A
-  // sample is kept as its cell's sheet and parameters, and only the chosen are evaluated
-  // again: a configuration is some 330 bytes, and a goal's set-up would otherwise write
-  // tens of kilobytes of fresh memory that a short-lived process pays for page by page.
-  struct Sample {
-    int sheet;
-    double params[3];
-  };
-  const GraspConfiguration first = representative();
-  const int n = first.q.sections();
-  const int wanted = std::max(0, per_pick) * k + std::max(0, extra);
-  std::vector<Sample> samples;
-  samples.reserve(static_cast<size_t>(wanted));
-  Eigen::MatrixXd points(2 * n, wanted + 1);
-  points.col(0) << first.q.kappa, first.q.length;
+  // measured on (kappa, length) of all sections, each scaled by its sampled spread.
+  std::vector<GraspConfiguration> candidates{representative()};
   std::mt19937_64 rng(seed);
+  const int wanted = std::max(0, per_pick) * k + std::max(0, extra);
   GraspConfiguration g;
   for (int i = 0; i < wanted; ++i) {
-    Sample sample{};
-    if (!sampleParameters(rng, 16, &sample.sheet, sample.params, &g)) continue;
-    samples.push_back(sample);
-    points.col(static_cast<Eigen::Index>(samples.size())) << g.q.kappa, g.q.length;
+    if (sample(rng, &g, 16)) candidates.push_back(g);
   }
-  const size_t m = samples.size() + 1;
-  auto candidates = points.leftCols(static_cast<Eigen::Index>(m));
+  const int n = candidates.front().q.sections();
   // Scaled (kappa, length) of every candidate, once: the selection loop is O(k m).
-  const Eigen::VectorXd lo = candidates.rowwise().minCoeff();
-  const Eigen::VectorXd span = candidates.rowwise().maxCoeff() - lo;
+  Eigen::MatrixXd points(2 * n, static_cast<Eigen::Index>(candidates.size()));
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    points.col(static_cast<Eigen::Index>(i)) << candidates[i].q.kappa, candidates[i].q.length;
+  }
+  const Eigen::VectorXd lo = points.rowwise().minCoeff();
+  const Eigen::VectorXd span = points.rowwise().maxCoeff() - lo;
   const Eigen::VectorXd inv = span.unaryExpr([](double w) { return w > 1e-12 ? 1.0 / w : 0.0; });
-  candidates = inv.asDiagonal() * (candidates.colwise() - lo);
-  std::vector<double> nearest(m, std::numeric_limits<double>::infinity());
-  chosen.reserve(std::min(m, static_cast<size_t>(k)));
+  points = inv.asDiagonal() * (points.colwise() - lo);
+  std::vector<double> nearest(candidates.size(), std::numeric_limits<double>::infinity());
   size_t next = 0;
   for (int picked = 0; picked < k; ++picked) {
-    if (next == 0) {
-      chosen.push_back(first);
-    } else {
-      // Evaluation is a function of the sheet and parameters: this is the sample again.
-      const Sample& sample = samples[next - 1];
-      evaluate(sample.sheet, sample.params, &g);
-      chosen.push_back(g);
-    }
-    const Eigen::VectorXd p = candidates.col(static_cast<Eigen::Index>(next));
+    chosen.push_back(candidates[next]);
+    const Eigen::VectorXd p = points.col(static_cast<Eigen::Index>(next));
     size_t best = 0;
     double best_d = -1.0;
-    for (size_t i = 0; i < m; ++i) {
+    for (size_t i = 0; i < candidates.size(); ++i) {
       nearest[i] =
-          std::min(nearest[i], (candidates.col(static_cast<Eigen::Index>(i)) - p).squaredNorm());
+          std::min(nearest[i], (points.col(static_cast<Eigen::Index>(i)) - p).squaredNorm());
       if (nearest[i] > best_d) {
         best_d = nearest[i];
         best = i;

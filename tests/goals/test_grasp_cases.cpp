@@ -425,3 +425,26 @@ TEST_CASE("a family's spread is the farthest-point selection among its seeded sa
   }
   CHECK(dimensions == std::set<int>{1, 2, 3});
 }
+
+TEST_CASE("a family draws its cell and parameters as std::uniform_real_distribution would") {
+  // A 1-D family of one cell (cases 7-10 over s3): draw one picks the cell, draw two is s3.
+  const Arm arm = loadArm("octarm");
+  const Configuration q{{-1.0, 3.5, 6.0}, {0.35, 0.35, 0.45}};
+  const auto tips = planarTips(q);
+  const ObjectCircle a{centreOf(tips[1], 3.5), 1.0 / 3.5}, b{centreOf(tips[2], 6.0), 1.0 / 6.0};
+  GraspOptions o;
+  o.wrap = 1.0;
+  const GraspSet set = solveGrasps(arm, a, b, o);
+  const auto& f = set.report(7).families.at(0);
+  REQUIRE(f->cells().size() == 1);
+  const ParameterCell& cell = f->cells().front();
+  std::mt19937_64 rng(5), reference(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  GraspConfiguration g;
+  for (int i = 0; i < 2000; ++i) {
+    REQUIRE(f->sample(rng, &g));
+    unit(reference);  // the cell's pick
+    const double s3 = cell.lo[0] + unit(reference) * (cell.hi[0] - cell.lo[0]);
+    REQUIRE(g.q.length[2] == s3);
+  }
+}

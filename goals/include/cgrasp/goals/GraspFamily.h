@@ -88,10 +88,6 @@ class GraspFamily {
   void setCells(std::vector<ParameterCell> cells);
 
  private:
-  /// sample(), also giving the sheet and parameters of the configuration drawn.
-  bool sampleParameters(std::mt19937_64& rng, int max_tries, int* sheet, double* params,
-                        GraspConfiguration* out) const;
-
   int case_;
   std::vector<ParameterCell> cells_;
   std::vector<double> cumulative_;
