@@ -39,6 +39,17 @@ int caseOfPattern(const Configuration& q) {
   return e12 ? (e23 ? 1 : 2) : (e23 ? 3 : 4);
 }
 
+// The tangent pair a case-7 configuration wraps (families 1-D over s3).
+GraspSet pairProblem() {
+  const Arm arm = loadArm("octarm");
+  const Configuration q{{-1.0, 3.5, 6.0}, {0.35, 0.35, 0.45}};
+  const auto tips = planarTips(q);
+  const ObjectCircle a{centreOf(tips[1], 3.5), 1.0 / 3.5}, b{centreOf(tips[2], 6.0), 1.0 / 6.0};
+  GraspOptions o;
+  o.wrap = 1.0;
+  return solveGrasps(arm, a, b, o);
+}
+
 void requireAllConfigurationsValid(const Arm& arm, const GraspSet& set) {
   for (const auto& report : set.cases) {
     CHECK(report.feasible == !report.families.empty());
@@ -309,13 +320,7 @@ TEST_CASE("a polygon gives cases 1-6 on its enclosing circle and 7-10 on its pai
 
 TEST_CASE("sampling is uniform over a family's parameters") {
   // Case 7-10 families are 1-D over s3: the sample mean sits mid-interval.
-  const Arm arm = loadArm("octarm");
-  const Configuration q{{-1.0, 3.5, 6.0}, {0.35, 0.35, 0.45}};
-  const auto tips = planarTips(q);
-  const ObjectCircle a{centreOf(tips[1], 3.5), 1.0 / 3.5}, b{centreOf(tips[2], 6.0), 1.0 / 6.0};
-  GraspOptions o;
-  o.wrap = 1.0;
-  const GraspSet set = solveGrasps(arm, a, b, o);
+  const GraspSet set = pairProblem();
   const auto& f = set.report(7).families.at(0);
   const ParameterCell& cell = f->cells().at(0);
   std::mt19937_64 rng(1);
@@ -428,13 +433,7 @@ TEST_CASE("a family's spread is the farthest-point selection among its seeded sa
 
 TEST_CASE("a family draws its cell and parameters as std::uniform_real_distribution would") {
   // A 1-D family of one cell (cases 7-10 over s3): draw one picks the cell, draw two is s3.
-  const Arm arm = loadArm("octarm");
-  const Configuration q{{-1.0, 3.5, 6.0}, {0.35, 0.35, 0.45}};
-  const auto tips = planarTips(q);
-  const ObjectCircle a{centreOf(tips[1], 3.5), 1.0 / 3.5}, b{centreOf(tips[2], 6.0), 1.0 / 6.0};
-  GraspOptions o;
-  o.wrap = 1.0;
-  const GraspSet set = solveGrasps(arm, a, b, o);
+  const GraspSet set = pairProblem();
   const auto& f = set.report(7).families.at(0);
   REQUIRE(f->cells().size() == 1);
   const ParameterCell& cell = f->cells().front();
