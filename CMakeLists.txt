@@ -62,22 +62,12 @@ find_package(CLI11 REQUIRED)
 
 include(CgraspModule)
 
-# MuJoCo 2.2's exported target names /usr/include/libqhull_r/ (shared notes): with
-# libqhull-dev missing CMake would refuse to generate, so include folders that do not
-# exist are dropped from the imported target.
+include(CgraspMujocoTarget)
 set(CGRASP_HAVE_PHYSICS OFF)
 if(CGRASP_WITH_PHYSICS)
   find_package(mujoco 2.2 CONFIG QUIET)
   if(mujoco_FOUND)
-    get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-    set(_mujoco_existing)
-    foreach(dir ${_mujoco_includes})
-      if(EXISTS "${dir}")
-        list(APPEND _mujoco_existing "${dir}")
-      endif()
-    endforeach()
-    set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES
-      "${_mujoco_existing}")
+    cgrasp_drop_missing_mujoco_includes()
     set(CGRASP_HAVE_PHYSICS ON)
     message(STATUS "cgrasp: physics module on (MuJoCo ${mujoco_VERSION})")
   else()
@@ -120,4 +110,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cgraspConfigVersion
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cgraspConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/cgraspConfigVersion.cmake
+  ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CgraspMujocoTarget.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cgrasp)

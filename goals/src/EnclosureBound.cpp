@@ -229,11 +229,7 @@ bool EnclosureBound::polygonRuledOut(const Arm& arm, const Configuration& q,
 
 bool EnclosureBound::ruledOut(const Arm& arm, const Configuration& q) const {
   if (!decidable_) return false;
-  // The tips of an arm of up to 7 sections on the stack.
-  const size_t count = static_cast<size_t>(q.sections()) + 1;
-  std::array<PlanarPose, 8> tips_small;
-  std::vector<PlanarPose> tips_large(count > tips_small.size() ? count : 0);
-  PlanarPose* tips = count > tips_small.size() ? tips_large.data() : tips_small.data();
+  PlanarPose tips[kMaxSections + 1];  // a configuration holds at most kMaxSections
   planarTips(q, tips);
   return circle_ ? circleRuledOut(arm, q, tips) : polygonRuledOut(arm, q, tips);
 }

@@ -91,27 +91,32 @@ Range wrapLengths(const SectionSpec& spec, double kappa, double r, double wrap) 
   return s;
 }
 
-bool wrapFits(const SectionSpec& spec, double kappa, double r, double wrap) {
-  if (!spec.kappa.contains(kappa, 1e-12)) return false;
+WrapFault wrapFault(const SectionSpec& spec, double kappa, double r, double wrap) {
+  if (!spec.kappa.contains(kappa, 1e-12)) return WrapFault::kCurvature;
   const Range s = admissibleLengths(spec, kappa);
-  return s.min <= s.max && s.max >= wrap * kPi * r - 1e-12 && s.min <= 2.0 * kPi * r + 1e-12;
+  if (s.min > s.max) return WrapFault::kCoupledLimits;
+  if (s.max < wrap * kPi * r - 1e-12) return WrapFault::kTooShort;
+  if (s.min > 2.0 * kPi * r + 1e-12) return WrapFault::kTooLong;
+  return WrapFault::kNone;
 }
 
 std::string wrapProblem(const SectionSpec& spec, int section, double kappa, double r, double wrap) {
   const std::string name = "section " + std::to_string(section);
-  if (!spec.kappa.contains(kappa, 1e-12)) {
-    return "curvature out of range: kappa" + std::to_string(section) + " = " + num(kappa) +
-           " 1/m on the object circle, " + name + " allows " + interval(spec.kappa);
-  }
   const Range s = admissibleLengths(spec, kappa);
-  if (s.min > s.max) return "coupled limits of " + name + " admit no length at this curvature";
-  if (s.max < wrap * kPi * r - 1e-12) {
-    return "wrap too short: " + name + " reaches at most " + num(s.max) +
-           " m < a*pi*r = " + num(wrap * kPi * r) + " m";
-  }
-  if (s.min > 2.0 * kPi * r + 1e-12) {
-    return "wrap too long: " + name + " is at least " + num(s.min) +
-           " m > 2*pi*r = " + num(2.0 * kPi * r) + " m";
+  switch (wrapFault(spec, kappa, r, wrap)) {
+    case WrapFault::kCurvature:
+      return "curvature out of range: kappa" + std::to_string(section) + " = " + num(kappa) +
+             " 1/m on the object circle, " + name + " allows " + interval(spec.kappa);
+    case WrapFault::kCoupledLimits:
+      return "coupled limits of " + name + " admit no length at this curvature";
+    case WrapFault::kTooShort:
+      return "wrap too short: " + name + " reaches at most " + num(s.max) +
+             " m < a*pi*r = " + num(wrap * kPi * r) + " m";
+    case WrapFault::kTooLong:
+      return "wrap too long: " + name + " is at least " + num(s.min) +
+             " m > 2*pi*r = " + num(2.0 * kPi * r) + " m";
+    case WrapFault::kNone:
+      break;
   }
   return "";
 }

@@ -57,11 +57,12 @@ bool completeArc(const PlanarPose& from, const Eigen::Vector2d& t, const Eigen::
 /// The wrap-compatible interval of a section of curvature kappa on a circle of radius r.
 Range wrapLengths(const SectionSpec& spec, double kappa, double r, double wrap);
 
-/// True when a section of curvature kappa on a circle of radius r can provide the wrap.
-bool wrapFits(const SectionSpec& spec, double kappa, double r, double wrap);
+/// Why a section of curvature kappa on a circle of radius r cannot provide the wrap.
+enum class WrapFault { kNone, kCurvature, kCoupledLimits, kTooShort, kTooLong };
+WrapFault wrapFault(const SectionSpec& spec, double kappa, double r, double wrap);
 
-/// Why a section on a circle of radius r cannot provide the wrap, or "" when it can
-/// (wrapFits is the same test without the text, which costs the number formatting).
+/// wrapFault as text, or "" when the section can provide the wrap (the numbers cost
+/// formatting: ask wrapFault where only the verdict is needed).
 std::string wrapProblem(const SectionSpec& spec, int section, double kappa, double r, double wrap);
 
 // ---- Grasping configurations.

@@ -41,7 +41,7 @@ void solveTangentCases(const std::shared_ptr<const Arm>& arm, const ObjectCircle
   bool direction_fits[2];
   for (int direction = 0; direction < 2; ++direction) {
     const double sigma = wrapSign(direction);
-    direction_fits[direction] = wrapFits(sec3, -sigma / r, r, o.wrap);
+    direction_fits[direction] = wrapFault(sec3, -sigma / r, r, o.wrap) == WrapFault::kNone;
     s3[direction] = wrapLengths(sec3, -sigma / r, r, o.wrap);
   }
   struct SearchBox {
