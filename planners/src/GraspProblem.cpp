@@ -1,5 +1,7 @@
 #include "cgrasp/planners/GraspProblem.h"
 
+#include <algorithm>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -65,6 +67,31 @@ bool sameObject(const SceneObject& a, const SceneObject& b) {
          a.mass == b.mass && a.friction == b.friction;
 }
 
+// Every grasp of a circular target ends section tip - 1 on the grown circle, where section
+// tip takes over and lies on it (CONVENTIONS.md §4). There the backbone of section tip - 1
+// is r_tip - squeeze from the outline, so its tube presses r_(tip-1) - r_tip deeper than
+// squeeze allows (§6). Where that is more than the checker forgives, no grasp can be
+// valid: the reason, said before any grasp is sampled, or empty when the rule does not
+// apply (a polygon touches its circle only at vertices; a spatial arm is left to sampling).
+std::string junctionConflict(const Scene& scene, double forgiveness) {
+  const Arm& arm = scene.arm;
+  const int tip = arm.sectionCount() - 1;
+  const SceneObject& target = scene.targetObject();
+  if (target.kind != SceneObject::Kind::Circle || tip < 1 || arm.isSpatial()) return {};
+  const double proximal = arm.section(tip - 1).radius, distal = arm.section(tip).radius;
+  const double press = proximal - distal;
+  // A micrometre above the validity tolerance: the grasp solver puts the junction on the
+  // circle to far better than that.
+  if (!(press > forgiveness + kContactTolerance + 1e-6)) return {};
+  std::ostringstream why;
+  why << "no grasping configuration of circular target '" << scene.target
+      << "' can be valid: each ends section " << tip << " on the object circle where section "
+      << tip + 1 << " begins its wrap, and section " << tip << "'s tube (radius " << proximal
+      << " m) is thicker than section " << tip + 1 << "'s (" << distal << " m), so it presses "
+      << press << " m further into the target than squeeze allows (CONVENTIONS.md §6)";
+  return why.str();
+}
+
 Box2 boundsBox(const SceneObject& o) {
   const auto [lo, hi] = o.bounds();
   Box2 b;
@@ -107,7 +134,11 @@ GraspProblem::GraspProblem(Scene scene, const GraspProblemOptions& options)
   }
   bool any_analytic = false;
   for (const auto& set : sets_) any_analytic = any_analytic || set.anyFeasible();
-  if (!any_analytic) {
+  const std::string junction =
+      any_analytic ? junctionConflict(scene_, checker_->targetForgiveness()) : std::string();
+  if (!junction.empty()) {
+    analytic_reason_ = junction;
+  } else if (!any_analytic) {
     std::ostringstream why;
     why << "no grasping configuration reaches target '" << scene_.target << "':";
     for (const auto& set : sets_) {
@@ -208,10 +239,32 @@ const std::string& GraspProblem::reason() const {
   } else if (goal_ && !goal_->anyMember()) {
     if (!why.str().empty()) why << "; ";
     why << "every grasping configuration of target '" << scene_.target
-        << "' collides with the scene";
+        << "' collides with the scene" << blockingSummary();
   }
   reason_ = why.str();
   return reason_;
+}
+
+std::string GraspProblem::blockingSummary() const {
+  // Only on the way to an infeasible verdict: one evaluation per slot.
+  std::map<std::string, int> hits;
+  for (size_t i = 0; i < goal_->slotCount(); ++i) {
+    Evaluation e;
+    checker_->evaluate(space_->configuration(goal_->slotState(i)), &e);
+    for (const auto& name : e.hitNames(scene_)) ++hits[name];
+  }
+  if (hits.empty()) return {};
+  std::vector<std::pair<std::string, int>> order(hits.begin(), hits.end());
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  constexpr size_t kNamed = 5;
+  std::ostringstream out;
+  out << " (its " << goal_->slotCount() << " spread configurations hit:";
+  for (size_t k = 0; k < std::min(order.size(), kNamed); ++k)
+    out << (k == 0 ? " " : ", ") << order[k].first << " " << order[k].second;
+  if (order.size() > kNamed) out << " and " << order.size() - kNamed << " more";
+  out << ")";
+  return out.str();
 }
 
 GraspProblemUpdate GraspProblem::update(Scene scene) {

@@ -380,6 +380,60 @@ TEST_CASE("infeasible scenes are reported with a reason, not planned") {
   GraspProblem blocked(walled);
   CHECK_FALSE(blocked.feasible());
   CHECK_THAT(blocked.reason(), Catch::Matchers::Contains("collides"));
+  // The reason names what blocks the grasps: posts, each counted against the slots.
+  CHECK_THAT(blocked.reason(), Catch::Matchers::Contains("spread configurations hit: post"));
+}
+
+namespace {
+// A can alone on the table, where the OctArm reaches it (cases 4 grasp it on its circle).
+Scene canScene(const Arm& arm) {
+  Scene scene = loadScene(kScenes + "op1_grasp_lift.yaml");
+  scene.arm = arm;
+  scene.objects = {SceneObject::makeCircle("can", {-0.3, 0.42}, 0.12)};
+  scene.target = "can";
+  return scene;
+}
+}  // namespace
+
+TEST_CASE("a can under a distal section thinner than the one before it is infeasible at once") {
+  const Arm octarm = loadArm("octarm");
+  const Scene scene = canScene(octarm);
+  GraspProblem problem(scene);
+  CHECK_FALSE(problem.feasible());
+  CHECK(problem.goal() == nullptr);  // said before any grasp is sampled
+  CHECK_THAT(problem.reason(), Catch::Matchers::Contains("section 2's tube (radius 0.035 m)"));
+  CHECK(planGrasp(problem, PlanRequest{}).status == PlanStatus::Infeasible);
+  // The claim, checked on the grasps themselves: every configuration the analysis offers
+  // has section 2 pressing the step between the tube radii into the can.
+  const ExactPlanarChecker checker(scene);
+  const double step = octarm.section(1).radius - octarm.section(2).radius;
+  int checked = 0;
+  for (const auto& set : problem.graspSets()) {
+    for (const auto& report : set.cases) {
+      for (const auto& family : report.families) {
+        for (const auto& g : family->enumerate(8)) {
+          Evaluation e;
+          checker.evaluate(g.q, &e);
+          CHECK_FALSE(e.valid);
+          CHECK(e.clearance == Approx(-step).margin(1e-6));
+          ++checked;
+        }
+      }
+    }
+  }
+  CHECK(checked > 0);
+}
+
+TEST_CASE("the same can is grasped by an arm whose last two tubes are alike") {
+  const Arm octarm = loadArm("octarm");
+  std::vector<SectionSpec> sections = octarm.sections();
+  sections[1].radius = sections[2].radius;
+  const Scene scene = canScene(Arm("octarm-even-tubes", sections));
+  GraspProblem problem(scene);
+  REQUIRE(problem.goal() != nullptr);
+  const PlanResult r = planGrasp(problem, PlanRequest{});
+  CHECK(r.status == PlanStatus::Exact);
+  CHECK(denselyValid(scene, r.path));
 }
 
 TEST_CASE("no planned path is thrown away by its verification, over generated clutter") {

@@ -119,7 +119,8 @@ class GraspProblem {
   bool feasible() const;
   /// True when the start configuration is valid in the scene.
   bool startValid() const { return start_valid_; }
-  /// Why not, when infeasible (empty otherwise).
+  /// Why not, when infeasible (empty otherwise). When every grasp is blocked it says what
+  /// the goal's spread configurations hit, most often first.
   const std::string& reason() const;
 
   /// The next frame's scene: moved, added or removed objects and a new start are taken
@@ -147,6 +148,8 @@ class GraspProblem {
   void installChecker();
   void installStart();
   GraspGoal::Options goalOptions() const;
+  /// What the goal's spread configurations hit, as " (...)", for the blocked reason.
+  std::string blockingSummary() const;
   Scene scene_;
   GraspProblemOptions options_;
   GraspCircles circles_;
