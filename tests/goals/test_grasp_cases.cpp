@@ -409,15 +409,10 @@ TEST_CASE("a family's spread is the farthest-point selection among its seeded sa
   o.wrap = 0.5;
   const Configuration q1{{-1.0, 3.5, -4.0}, {0.35, 0.35, 0.50}};
   const Configuration q5{{-1.0, 3.5, 3.5}, {0.35, 0.40, 0.50}};
-  const Configuration q7{{-1.0, 3.5, 6.0}, {0.35, 0.35, 0.45}};
-  const auto t1 = planarTips(q1), t5 = planarTips(q5), t7 = planarTips(q7);
-  GraspOptions pair_options;
-  pair_options.wrap = 1.0;
+  const auto t1 = planarTips(q1), t5 = planarTips(q5);
   const std::vector<GraspSet> sets{
       solveGrasps(arm, ObjectCircle{centreOf(t1[2], q1.kappa[2]), 0.25}, o),
-      solveGrasps(arm, ObjectCircle{centreOf(t5[1], 3.5), 1.0 / 3.5}, o),
-      solveGrasps(arm, ObjectCircle{centreOf(t7[1], 3.5), 1.0 / 3.5},
-                  ObjectCircle{centreOf(t7[2], 6.0), 1.0 / 6.0}, pair_options)};
+      solveGrasps(arm, ObjectCircle{centreOf(t5[1], 3.5), 1.0 / 3.5}, o), pairProblem()};
   std::set<int> dimensions;
   for (const auto& set : sets) {
     for (const auto& report : set.cases) {
